@@ -84,6 +84,7 @@ landmarker_module(classify     DEPS core io features segmentation)
 landmarker_module(export       DEPS core)
 landmarker_module(projection   DEPS core io dataset export)
 landmarker_module(sim          DEPS core io geo dataset export)
+landmarker_module(batch        DEPS core config export)
 landmarker_module(pipeline     DEPS core io geo dataset mapping segmentation features classify
                                projection export)
 

@@ -27,6 +27,7 @@ void InstallCancelHandlers() {
 
 bool CancelRequested() { return g_cancel.load(std::memory_order_relaxed); }
 void RequestCancel() { g_cancel = true; }
+void ResetCancel() { g_cancel = false; }
 
 void ThrowIfCancelled() {
   if (CancelRequested()) throw Error(ErrorKind::kRuntime, "interrupted by a signal; no output kept");

@@ -8,6 +8,8 @@ namespace landmarker {
 void InstallCancelHandlers();
 bool CancelRequested();
 void RequestCancel();
+/// Clears a request (for embedders that run several jobs in one process, and for tests).
+void ResetCancel();
 /// Throws Error(kRuntime, "interrupted") when a cancel was requested.
 void ThrowIfCancelled();
 
