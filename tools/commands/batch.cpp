@@ -3,6 +3,7 @@
 
 #include "landmarker/batch/batch.h"
 #include "landmarker/core/atomic_file.h"
+#include "landmarker/core/error.h"
 #include "landmarker/core/log.h"
 #include "landmarker/core/progress.h"
 #include "landmarker/core/version.h"
