@@ -1,0 +1,106 @@
+// Parked cars along both kerbs (body, cabin, wheels) and bushes (unions of ellipsoids) in front
+// yards and on the sidewalk edge: the clutter that occludes and touches the landmarks.
+#include "scene_builder.h"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+
+namespace landmarker::sim {
+namespace {
+
+const Eigen::Vector3f kCarColours[] = {{0.55f, 0.55f, 0.56f}, {0.05f, 0.05f, 0.06f}, {0.75f, 0.75f, 0.74f},
+                                       {0.45f, 0.04f, 0.04f}, {0.05f, 0.10f, 0.35f}, {0.20f, 0.22f, 0.25f},
+                                       {0.60f, 0.45f, 0.25f}, {0.10f, 0.25f, 0.12f}};
+
+void BuildCar(SceneBuilder& b, RandomStream& r, double s, double d, double length) {
+  const Eigen::Vector2d xy = b.Xy(s, d);
+  const double gz = b.GroundZ(xy);
+  Eigen::Matrix3d frame = b.StreetFrame(s);
+  const Eigen::Vector3d t = frame.col(0), n = frame.col(1), up = frame.col(2);
+  const Eigen::Vector3d base(xy.x(), xy.y(), gz);
+  const Eigen::Vector3f paint = kCarColours[r.Int(0, 7)];
+  const int body = b.NewSurface(paint, 0.5f, semantic::kCar);
+  const int glass = b.NewSurface({0.04f, 0.05f, 0.06f}, 0.08f, semantic::kCar);
+  const int tyre = b.NewSurface({0.03f, 0.03f, 0.03f}, 0.1f, semantic::kCar);
+  const double width = r.Uniform(1.72, 1.86);
+  b.AddShape(MakeBox(base + 0.65 * up, frame, Eigen::Vector3d(0.5 * length, 0.5 * width, 0.33), body));
+  const double cabin = r.Uniform(0.26, 0.32) * length;
+  b.AddShape(MakeBox(base + r.Uniform(-0.12, 0.0) * length * t + 1.22 * up, frame,
+                     Eigen::Vector3d(cabin, 0.5 * width - 0.08, 0.24), glass));
+  for (double along : {-1.0, 1.0}) {
+    for (double across : {-1.0, 1.0}) {
+      const Eigen::Vector3d c = base + along * (0.5 * length - 0.75) * t + across * (0.5 * width - 0.12) * n +
+                                0.32 * up;
+      b.AddShape(MakeCylinder(c - 0.11 * n, c + 0.11 * n, 0.32, tyre));
+    }
+  }
+}
+
+}  // namespace
+
+void AddCars(SceneBuilder& b) {
+  const StreetGeometry& street = b.street();
+  const StreetOptions& o = street.options();
+  const int total = b.scene.options.clutter.cars;
+  if (total == 0 || o.parking_width < 1.9) return;
+  RandomStream r = b.Stream(501);
+  const double d_abs = o.lane_width + 0.5 * o.parking_width;
+  for (int side : {1, -1}) {
+    const int n = side > 0 ? (total + 1) / 2 : total / 2;
+    if (n == 0) continue;
+    const double usable = street.length() - 6.0;
+    const double pitch = usable / n;
+    for (int i = 0; i < n; ++i) {
+      const double length = r.Uniform(3.9, 4.8);
+      if (pitch < length + 0.6) {
+        // Too many cars for the street: bumper to bumper, dropping those that do not fit.
+        const double s = 3.0 + i * (length + 0.6) + 0.5 * length;
+        if (s + 0.5 * length > street.length() - 3.0) break;
+        BuildCar(b, r, s, side * d_abs, length);
+        continue;
+      }
+      const double s = 3.0 + i * pitch + 0.5 * length + r.Uniform(0.0, pitch - length - 0.6);
+      BuildCar(b, r, s, side * (d_abs + r.Uniform(-0.15, 0.15)), length);
+    }
+  }
+}
+
+void AddBushes(SceneBuilder& b) {
+  const StreetGeometry& street = b.street();
+  RandomStream r = b.Stream(601);
+  const int count = b.scene.options.clutter.bushes;
+  int placed = 0;
+  for (int attempt = 0; attempt < 40 * std::max(1, count) && placed < count; ++attempt) {
+    const int side = r.Chance(0.5) ? 1 : -1;
+    const double s = r.Uniform(2.0, street.length() - 2.0);
+    const double radius = r.Uniform(0.5, 1.1);
+    const double lo = street.sidewalk_outer() + 0.3 + radius;
+    const double hi = std::min(lo + 3.0, b.WallAt(side, s) - radius - 0.2);
+    if (hi <= lo) continue;
+    const double d_abs = r.Uniform(lo, hi);
+    const Eigen::Vector2d xy = b.Xy(s, side * d_abs);
+    if (!b.Free(xy, radius, 0.3)) continue;
+    const double gz = b.GroundZ(xy);
+    const float g = static_cast<float>(r.Uniform(0.8, 1.2));
+    const int surface = b.NewSurface({0.06f * g, 0.15f * g, 0.04f * g}, 0.38f, semantic::kVegetation,
+                                     Pattern::kLeaves);
+    const double vertical = r.Uniform(0.4, 0.8);
+    const int lobes = r.Int(1, 3);
+    for (int i = 0; i < lobes; ++i) {
+      const double az = r.Uniform(0, 2 * M_PI);
+      const Eigen::Vector3d c(xy.x() + 0.35 * radius * std::cos(az) * (i > 0),
+                              xy.y() + 0.35 * radius * std::sin(az) * (i > 0), gz + 0.55 * vertical);
+      const Eigen::Matrix3d rot = Eigen::AngleAxisd(r.Uniform(0, M_PI), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      b.AddShape(MakeEllipsoid(c, rot,
+                               Eigen::Vector3d(radius * r.Uniform(0.75, 1.0), radius * r.Uniform(0.6, 0.9),
+                                               vertical * r.Uniform(0.8, 1.0)),
+                               surface));
+    }
+    b.Occupy(xy, radius);
+    ++placed;
+  }
+}
+
+}  // namespace landmarker::sim

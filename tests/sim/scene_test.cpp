@@ -1,0 +1,168 @@
+// The scene file and the generated street: YAML errors name the key, the shipped default file is
+// the printed defaults, generation is deterministic per seed and different across seeds, and
+// landmarks stand on the ground with the parts their kind promises.
+#include "landmarker/core/atomic_file.h"
+#include "landmarker/core/error.h"
+#include "landmarker/sim/scene.h"
+#include "landmarker/sim/scene_options.h"
+#include "test_support.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <map>
+#include <set>
+
+namespace landmarker::sim {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::string SceneErrorOf(const std::string& yaml) {
+  try {
+    ParseSceneOptions(yaml, "scene.yaml");
+  } catch (const Error& e) {
+    EXPECT_EQ(e.exit_code(), 2);
+    return e.what();
+  }
+  ADD_FAILURE() << "expected an error for: " << yaml;
+  return "";
+}
+
+TEST(SceneOptions, ShippedDefaultFileEqualsPrintedDefaults) {
+  SceneOptions defaults;
+  const std::string expected = SceneOptionsToYaml(defaults, /*comments=*/true);
+  const std::string actual = ReadFileToString(test::SourceDir() / "datasets" / "street_default.yaml");
+  EXPECT_EQ(actual, expected)
+      << "regenerate with: build/landmarker simulate --print-scene > datasets/street_default.yaml";
+}
+
+TEST(SceneOptions, BadValuesNameTheKey) {
+  EXPECT_THAT(SceneErrorOf("trees:\n  count: abc\n"),
+              HasSubstr("scene.yaml: 'trees.count' must be a number in [0, 1000], got 'abc'"));
+  EXPECT_THAT(SceneErrorOf("trees:\n  count: 2.5\n"),
+              HasSubstr("'trees.count' must be an integer in [0, 1000]"));
+  EXPECT_THAT(SceneErrorOf("poles:\n  lamp_posts: 5000\n"),
+              HasSubstr("'poles.lamp_posts' is out of range [0, 1000]"));
+  EXPECT_THAT(SceneErrorOf("street:\n  lenght: 100\n"), HasSubstr("unknown key 'street.lenght'"));
+  EXPECT_THAT(SceneErrorOf("street:\n  lenght: 100\n"), HasSubstr("did you mean 'street.length'"));
+  EXPECT_THAT(SceneErrorOf("trees:\n  min_height: 9\n  max_height: 5\n"),
+              HasSubstr("trees.min_height (9) must not exceed trees.max_height (5)"));
+  EXPECT_THAT(SceneErrorOf("trees: [1, 2]\n"), HasSubstr("'trees' must be a section"));
+  EXPECT_THAT(SceneErrorOf("street: {length: 100}\ndrive: {start: 95}\n"), HasSubstr("drive.start"));
+  EXPECT_THAT(SceneErrorOf("{{{"), HasSubstr("scene.yaml: not valid YAML"));
+}
+
+TEST(SceneOptions, PartialFileKeepsOtherDefaults) {
+  const SceneOptions o = ParseSceneOptions("trees:\n  count: 3\n", "s.yaml");
+  EXPECT_EQ(o.trees.count, 3);
+  EXPECT_EQ(o.poles.lamp_posts, SceneOptions{}.poles.lamp_posts);
+}
+
+SceneOptions SmallScene() {
+  SceneOptions o;
+  o.street.length = 140;
+  return o;
+}
+
+TEST(SimScene, SameSeedSameSceneOtherSeedOtherLayout) {
+  const SimScene a = GenerateScene(SmallScene(), 5);
+  const SimScene b = GenerateScene(SmallScene(), 5);
+  const SimScene c = GenerateScene(SmallScene(), 6);
+  ASSERT_EQ(a.shapes.size(), b.shapes.size());
+  for (std::size_t i = 0; i < a.shapes.size(); ++i) {
+    ASSERT_EQ(a.shapes[i].p0, b.shapes[i].p0);
+    ASSERT_EQ(a.shapes[i].extent, b.shapes[i].extent);
+  }
+  ASSERT_FALSE(c.landmarks.empty());
+  int moved = 0;
+  for (std::size_t i = 0; i < std::min(a.landmarks.size(), c.landmarks.size()); ++i) {
+    if ((a.landmarks[i].base - c.landmarks[i].base).norm() > 0.5) ++moved;
+  }
+  EXPECT_GT(moved, static_cast<int>(a.landmarks.size()) / 2);
+}
+
+TEST(SimScene, LandmarksAreNumberedAlongTheStreetAndStandOnTheGround) {
+  const SimScene scene = GenerateScene(SceneOptions{}, 1);
+  const SceneOptions defaults;
+  const int poles_requested = defaults.poles.lamp_posts + defaults.poles.sign_posts +
+                              defaults.poles.traffic_lights + defaults.poles.utility_poles;
+  std::map<std::string, int> per_class;
+  std::set<std::string> subtypes;
+  for (std::size_t i = 0; i < scene.landmarks.size(); ++i) {
+    const SimLandmark& l = scene.landmarks[i];
+    EXPECT_EQ(l.id, static_cast<int>(i) + 1);
+    if (i > 0) {
+      EXPECT_GE(l.s, scene.landmarks[i - 1].s);
+    }
+    ++per_class[l.class_name];
+    subtypes.insert(l.subtype);
+    ASSERT_FALSE(l.parts.empty());
+    // The main axis (first part: shaft or trunk) is a vertical cylinder through the base.
+    const Shape& axis = scene.shapes[static_cast<std::size_t>(l.parts.front().shape)];
+    ASSERT_EQ(axis.type, ShapeType::kCylinder);
+    EXPECT_NEAR((axis.p0 - l.base).head<2>().norm(), 0.0, 1e-9);
+    EXPECT_NEAR(2 * axis.extent.x(), l.diameter, 1e-12);
+    // The base is on the ground: a ray straight down from above the base lands on it.
+    Ray down;
+    down.origin = l.base + Eigen::Vector3d(0.5 * l.diameter + 0.02, 0, 100);
+    down.direction = -Eigen::Vector3d::UnitZ();
+    double ground = kNoHit;
+    for (const auto& s : scene.shapes) {
+      if (s.type == ShapeType::kTriangle) ground = std::min(ground, IntersectShape(s, down, 0, 1000));
+    }
+    EXPECT_NEAR(100 - ground, 0.0, 0.02) << "landmark " << l.id;  // sidewalk slope over 2 cm
+    EXPECT_GT(l.height, 1.5);
+    // Every part carries the landmark id; its surfaces have pole/sign or trunk/vegetation classes.
+    for (const auto& part : l.parts) {
+      const Surface& s = scene.SurfaceOf(part.shape);
+      EXPECT_EQ(s.landmark, l.id);
+      if (l.class_name == "pole") {
+        EXPECT_TRUE(s.semantic == semantic::kPole || s.semantic == semantic::kTrafficSign);
+      } else {
+        EXPECT_TRUE(s.semantic == semantic::kTrunk || s.semantic == semantic::kVegetation);
+      }
+    }
+  }
+  EXPECT_GE(per_class["pole"], poles_requested * 8 / 10);
+  EXPECT_GE(per_class["tree"], defaults.trees.count * 8 / 10);
+  for (const char* kind : {"lamp_post", "sign_post", "traffic_light", "utility_pole", "broadleaf"}) {
+    EXPECT_TRUE(subtypes.count(kind)) << kind;
+  }
+  // Some crowns touch each other (rows), and some poles stand under a crown.
+  int touching = 0;
+  for (const auto& a : scene.landmarks) {
+    for (const auto& b : scene.landmarks) {
+      if (a.id >= b.id || (a.class_name != "tree" && b.class_name != "tree")) continue;
+      for (const auto& pa : a.parts) {
+        if (pa.role != "crown" && b.class_name == "tree" && a.class_name == "tree") continue;
+        for (const auto& pb : b.parts) {
+          Eigen::Vector3d lo_a, hi_a, lo_b, hi_b;
+          ShapeBounds(scene.shapes[static_cast<std::size_t>(pa.shape)], lo_a, hi_a);
+          ShapeBounds(scene.shapes[static_cast<std::size_t>(pb.shape)], lo_b, hi_b);
+          if ((lo_a.array() <= hi_b.array()).all() && (lo_b.array() <= hi_a.array()).all()) ++touching;
+        }
+      }
+    }
+  }
+  EXPECT_GT(touching, 5);
+}
+
+TEST(SimScene, LandmarkDistanceIsZeroOnItsSurface) {
+  const SimScene scene = GenerateScene(SmallScene(), 2);
+  ASSERT_FALSE(scene.landmarks.empty());
+  const SimLandmark& l = scene.landmarks.front();
+  // A horizontal ray towards the shaft at 1 m height hits it; the hit is on the landmark surface.
+  Ray ray;
+  ray.origin = l.base + Eigen::Vector3d(-5, 0, 1.0);
+  ray.direction = Eigen::Vector3d::UnitX();
+  const Shape& shaft = scene.shapes[static_cast<std::size_t>(l.parts.front().shape)];
+  const double t = IntersectShape(shaft, ray, 0, 10);
+  ASSERT_NE(t, kNoHit);
+  EXPECT_NEAR(scene.LandmarkSignedDistance(l.id, ray.origin + t * ray.direction), 0.0, 1e-9);
+  EXPECT_NEAR(scene.LandmarkSignedDistance(l.id, l.base + Eigen::Vector3d(0, 0, 1.0)), -0.5 * l.diameter, 1e-9);
+  EXPECT_THROW(scene.LandmarkSignedDistance(99999, l.base), std::out_of_range);
+}
+
+}  // namespace
+}  // namespace landmarker::sim
