@@ -1,0 +1,81 @@
+#pragma once
+// Difference of Normals (Ioannou et al. 2012): DoN = (n_small - n_large) / 2 from normals at a
+// small and a large radius; |DoN| in [0, 1] is near 0 on surfaces that are flat at both scales
+// (ground, facades) and large on objects small compared with the large radius (poles, trunks,
+// signs). Points with |DoN| > threshold are kept.
+
+#include "landmarker/config/fields.h"
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace landmarker {
+
+struct DonOptions {
+  static constexpr const char* kSectionDoc =
+      "Difference of Normals: normals at radius_small and radius_large, |DoN| = |n_s - n_l| / 2,\n"
+      "points above threshold are kept (ground and facades go). radius_small ~ the objects'\n"
+      "cross-section (0.1-0.3 m for poles), radius_large ~ 10x that. A lower threshold keeps\n"
+      "more of poles seen from one side (single scans); a higher one removes more of cars\n"
+      "and bushes. 'consistent' orientation needs no viewpoint and is right for maps.";
+  /// Radius of the small-scale normals [m]: about the size of the objects to keep.
+  double radius_small = 0.2;
+  /// Radius of the large-scale normals [m]: about the size of the surfaces to remove; the DoN
+  /// authors use a ratio of about 10.
+  double radius_large = 2.0;
+  /// Keep points with |DoN| above this [0-1].
+  double threshold = 0.25;
+  /// "consistent": the large normal is flipped to the side of the small one, so |DoN| depends
+  /// only on the angle between them (right for maps seen from many positions);
+  /// "viewpoint": both are flipped towards `viewpoint` (PCL's rule).
+  std::string orientation = "consistent";
+  /// Shared viewpoint for orientation "viewpoint" [m, map frame].
+  std::vector<double> viewpoint = {0.0, 0.0, 0.0};
+  /// Large-radius normals take boundary voxels whole by their centroid (see NormalOptions).
+  bool approximate_large = true;
+
+  void Visit(FieldVisitor& v) {
+    v.Field("radius_small", radius_small,
+            "small normal radius [m]; about the cross-section of the objects to keep",
+            Bounds{0.01, 10.0});
+    v.Field("radius_large", radius_large,
+            "large normal radius [m]; about the size of the flat surfaces to remove (ratio ~10)",
+            Bounds{0.02, 50.0});
+    v.Field("threshold", threshold,
+            "keep points with |DoN| above this [0-1]; lower keeps more of curved surfaces",
+            kUnit);
+    v.Field("orientation", orientation,
+            "normal orientation: consistent = large normal flipped to the small one's side "
+            "(viewpoint-free), viewpoint = both towards 'viewpoint' (PCL)",
+            {"consistent", "viewpoint"});
+    v.Field("viewpoint", viewpoint, "shared viewpoint for orientation 'viewpoint' [m, map frame]",
+            3, kAnyValue);
+    v.Field("approximate_large", approximate_large,
+            "large-radius normals: take voxels crossed by the sphere whole by their centroid "
+            "(much faster, >99% of |DoN| within 0.05 of exact)");
+  }
+  std::vector<std::string> Check() {
+    auto problems = CheckFields(*this);
+    if (radius_large <= radius_small) problems.push_back("radius_large: must exceed radius_small");
+    return problems;
+  }
+};
+
+struct DonResult {
+  /// |DoN| per input point; 0 where either normal is undefined (as PCL sets it).
+  std::vector<float> magnitude;
+  std::vector<std::uint32_t> kept;   ///< input positions with magnitude > threshold, ascending
+  double seconds_small = 0.0;        ///< time of the small-radius normals [s]
+  double seconds_large = 0.0;        ///< time of the large-radius normals [s]
+};
+
+DonResult ComputeDon(const std::vector<Eigen::Vector3f>& points, const DonOptions& options = {});
+
+/// |(n_small - n_large) / 2| for one pair of unit normals (0 if either is NaN); with
+/// `consistent`, n_large is first flipped to the side of n_small.
+float DonMagnitude(const Eigen::Vector3f& n_small, const Eigen::Vector3f& n_large, bool consistent);
+
+}  // namespace landmarker

@@ -1,0 +1,53 @@
+#pragma once
+// Stitching of vertically fragmented clusters (a pole cut by an occluding car, a trunk whose
+// middle the DoN threshold removed): two near-vertical clusters stacked in xy with a small gap in
+// z become one. Candidate pairs come from a 2-D grid (no all-pairs test); merging is transitive.
+
+#include "landmarker/config/fields.h"
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <vector>
+
+namespace landmarker {
+
+struct StitchingOptions {
+  static constexpr const char* kSectionDoc =
+      "stitching of vertically fragmented clusters (a pole cut by an occluding car): two\n"
+      "near-vertical fragments whose facing ends are within max_xy_distance in xy and\n"
+      "max_gap in z are joined. Raise max_gap for maps with long occlusions.";
+  bool enabled = true;
+  /// Horizontal distance between the facing ends' centroids [m].
+  double max_xy_distance = 0.4;
+  /// Vertical gap between the lower fragment's top and the upper one's bottom [m]; overlaps up
+  /// to 0.5 m count as gap 0.
+  double max_gap = 1.5;
+  /// Each fragment's principal axis within this of vertical [deg]; fragments shorter than 0.5 m
+  /// or narrower than max_xy_distance count as vertical.
+  double max_tilt_deg = 20.0;
+  /// Clustering keeps fragments of at least this size for stitching; the clustering min_points
+  /// applies after stitching [points].
+  int min_fragment_points = 10;
+
+  void Visit(FieldVisitor& v) {
+    v.Field("enabled", enabled, "join vertically fragmented clusters");
+    v.Field("max_xy_distance", max_xy_distance,
+            "largest horizontal offset between the facing ends of two fragments [m]",
+            Bounds{0.0, 10.0});
+    v.Field("max_gap", max_gap, "largest vertical gap between fragments (overlaps up to 0.5 m accepted) [m]",
+            Bounds{0.0, 20.0});
+    v.Field("max_tilt_deg", max_tilt_deg, "fragments must be within this of vertical [deg]",
+            Bounds{0.0, 90.0});
+    v.Field("min_fragment_points", min_fragment_points,
+            "smallest fragment considered for stitching [points]", Bounds{1, 1e9});
+  }
+};
+
+/// Merges fragments of `clusters` (index lists into `points`); returns the new clusters
+/// (ascending indices, ordered by first index). Deterministic.
+std::vector<std::vector<std::uint32_t>> StitchClusters(
+    const std::vector<Eigen::Vector3f>& points,
+    const std::vector<std::vector<std::uint32_t>>& clusters, const StitchingOptions& options = {});
+
+}  // namespace landmarker

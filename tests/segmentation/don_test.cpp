@@ -1,0 +1,89 @@
+#include "landmarker/segmentation/don.h"
+
+#include "pcl_reference.h"
+#include "scenes.h"
+#include "test_support.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+namespace landmarker {
+namespace {
+
+double Agreement(const std::vector<float>& a, const std::vector<float>& b) {
+  std::size_t same = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) same += std::abs(a[i] - b[i]) < 0.05f;
+  return static_cast<double>(same) / static_cast<double>(a.size());
+}
+
+TEST(Don, MagnitudeOfUnitNormals) {
+  const Eigen::Vector3f up(0, 0, 1), side(1, 0, 0);
+  EXPECT_FLOAT_EQ(DonMagnitude(up, up, false), 0.0f);
+  EXPECT_NEAR(DonMagnitude(up, side, false), std::sqrt(0.5f), 1e-6f);
+  EXPECT_NEAR(DonMagnitude(up, -up, false), 1.0f, 1e-6f);
+  EXPECT_NEAR(DonMagnitude(up, -up, true), 0.0f, 1e-6f);  // flipped to the small one's side
+  EXPECT_FLOAT_EQ(DonMagnitude(up, Eigen::Vector3f::Constant(NAN), true), 0.0f);
+}
+
+TEST(Don, RemovesGroundAndWallKeepsPole) {
+  std::vector<Eigen::Vector3f> points;
+  test::AddPlane(points, -8, 8, -8, 8, 0.0, 0.08, 0.01, 1);
+  const std::size_t ground_end = points.size();
+  test::AddWall(points, 4.0, -8, 8, 0.0, 4.0, 0.08, 0.01, 2);
+  const std::size_t wall_end = points.size();
+  test::AddCylinder(points, -2, 1, 0.1, 0.1, 5.0, 0.05, 16, 0.003, 3);
+  const DonResult don = ComputeDon(points, {});
+  // Kept share per 0.5 m height band of the wall and the pole; ground away from the wall foot.
+  std::vector<int> wall_kept(10, 0), wall_all(10, 0), pole_kept(10, 0), pole_all(10, 0);
+  std::size_t open_ground = 0, open_ground_kept = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const bool kept = don.magnitude[i] > 0.25f;
+    const int band = std::min(9, static_cast<int>(points[i].z() * 2.0f));
+    if (i < ground_end) {
+      const bool near_objects = points[i].x() > 1.0f || (points[i].head<2>() - Eigen::Vector2f(-2, 1)).norm() < 0.5f;
+      if (!near_objects) {
+        ++open_ground;
+        open_ground_kept += kept;
+      }
+    } else if (i < wall_end) {
+      ++wall_all[static_cast<std::size_t>(band)];
+      wall_kept[static_cast<std::size_t>(band)] += kept;
+    } else {
+      ++pole_all[static_cast<std::size_t>(band)];
+      pole_kept[static_cast<std::size_t>(band)] += kept;
+    }
+  }
+  EXPECT_LT(open_ground_kept, open_ground / 100);
+  for (std::size_t band = 0; band < 10; ++band) {
+    // Above 1 m the wall is flat at both scales; lower, the 2 m sphere sees the ground too.
+    if (band >= 2 && wall_all[band] > 0) {
+      EXPECT_LT(wall_kept[band], wall_all[band] / 50) << band;
+    }
+    // Above 2 m the pole is a line at the large scale, whose normal is any horizontal direction:
+    // about 2/3 of the points pass (as with PCL), enough to keep the pole connected.
+    if (pole_all[band] > 0) {
+      EXPECT_GT(pole_kept[band], pole_all[band] / 2) << band;
+    }
+  }
+}
+
+TEST(Don, MatchesPclOnARealScan) {
+  LANDMARKER_REQUIRE_DATA(scan, "semantickitti_seq07/velodyne/000000.bin");
+  const auto points = test::Crop(test::ReadBinPoints(scan), 0, 12, -6, 6);
+  ASSERT_GT(points.size(), 5000u);
+  DonOptions options;
+  options.orientation = "viewpoint";
+  const auto pcl = test::PclDon(points, options.radius_small, options.radius_large, Eigen::Vector3f::Zero());
+  options.approximate_large = false;
+  const double exact = Agreement(ComputeDon(points, options).magnitude, pcl);
+  options.approximate_large = true;
+  const double approximate = Agreement(ComputeDon(points, options).magnitude, pcl);
+  std::printf("DoN agreement with PCL on %zu points: exact %.4f, approximate %.4f\n", points.size(),
+              exact, approximate);
+  EXPECT_GE(exact, 0.98);
+  EXPECT_GE(approximate, 0.95);
+}
+
+}  // namespace
+}  // namespace landmarker
