@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Reproduces the shipped classifier config/models/default.yml.gz and its report
+# config/models/default_report.txt from: four simulated drives (seeds 2-5, 100 frames, HDL-64E
+# density, every 4th scan), the DALES objects and the SemanticKITTI seq 07 scans of the real
+# data folder (each used only when present). Deterministic: the same inputs give the same model.
+# usage: tools/train_default_model.sh [BUILD_DIR]   (real data: $LANDMARKER_DATA or ../shared/data)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+BUILD_DIR="${1:-build}"
+LM="$BUILD_DIR/landmarker"
+DATA="${LANDMARKER_DATA:-../shared/data}"
+SIM_DIR="$BUILD_DIR/default_model_drives"
+[[ -x "$LM" ]] || { echo "build first: $LM not found" >&2; exit 2; }
+
+samples=()
+for seed in 2 3 4 5; do
+  drive="$SIM_DIR/sim$seed"
+  if [[ ! -d "$drive" ]]; then
+    "$LM" simulate --output "$drive" --seed "$seed" --frames 100 --quiet --progress none \
+      --set sim.cameras.enabled=false --set sim.lidar.azimuth_steps=2083
+  fi
+  samples+=(--samples "sim:$drive@4")
+done
+if [[ -d "$DATA/dales_objects" ]]; then
+  samples+=(--samples "dales:$DATA/dales_objects")
+else
+  echo "note: $DATA/dales_objects not found, training without DALES" >&2
+fi
+if [[ -d "$DATA/semantickitti_seq07" ]]; then
+  samples+=(--samples "scans:$DATA/semantickitti_seq07")
+else
+  echo "note: $DATA/semantickitti_seq07 not found, training without SemanticKITTI" >&2
+fi
+
+"$LM" train --output config/models/default.yml.gz "${samples[@]}" --cv 5 --progress none --quiet \
+  > "$BUILD_DIR/default_report.txt"
+mv "$BUILD_DIR/default_report.txt" config/models/default_report.txt
+cat config/models/default_report.txt
