@@ -1,0 +1,46 @@
+#pragma once
+// The files `detect` writes into its output folder:
+//   landmarks.json     the landmarks (schema of io/landmarks_json.h), with origin when known
+//   landmarks.geojson  WGS84 points with id/class/score/height/diameter (georeferenced maps)
+//   clusters.pcd       every cluster's points: x y z + float fields cluster (id) and class
+//                      (index into the landmark classes, -1 for none / filtered)
+//   clusters.csv       one row per cluster, columns kClusterCsvColumns (first two fixed:
+//                      cluster_id,class, so a person can correct the class and train on it)
+
+#include "landmarker/core/point_cloud.h"
+#include "landmarker/geo/geodetic.h"
+#include "landmarker/pipeline/detect.h"
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace landmarker {
+
+/// clusters.csv header, in order. class = landmark class or none; status = classified /
+/// filtered (failed the forest filter) / rejected (failed the rules); extents in metres;
+/// verticality = |z| of the principal axis; linearity = (l1 - l2) / l1; clutter = map points
+/// standing right around the cluster per cluster point (empty for clusters wider than 2 m).
+inline const std::vector<std::string> kClusterCsvColumns = {
+    "cluster_id", "class",      "score",      "num_points", "centroid_x", "centroid_y",
+    "centroid_z", "height",     "diameter",   "extent_x",   "extent_y",   "extent_z",
+    "xy_extent",  "verticality", "tilt_deg",  "linearity",  "base_x",     "base_y",
+    "base_z",     "base_gap",   "ground_found", "clutter", "status"};
+
+/// The clusters.csv text of a detection.
+std::string ClusterCsv(const DetectionResult& result);
+/// The GeoJSON FeatureCollection of the landmarks (WGS84 lon/lat/alt).
+std::string LandmarksGeoJson(const LandmarkSet& landmarks, const GeoPoint& origin);
+/// Every cluster's points with `cluster` and `class` channels (origin = the map's).
+PointCloud ClusterCloud(const PointCloud& map, const DetectionResult& result);
+
+/// Writes all outputs (atomically each) into `folder`; landmarks.geojson only with an origin.
+void WriteDetectionOutputs(const std::filesystem::path& folder, const PointCloud& map,
+                           const DetectionResult& result, const std::optional<GeoPoint>& origin);
+
+/// The geodetic origin of a map from the `map.json` beside it (written by build-map), if any.
+/// Throws InputError when map.json exists but is malformed.
+std::optional<GeoPoint> ReadMapOrigin(const std::filesystem::path& map_path);
+
+}  // namespace landmarker

@@ -1,0 +1,129 @@
+#include "landmarker/pipeline/detect.h"
+
+#include "landmarker/classify/forest.h"
+#include "landmarker/core/error.h"
+#include "landmarker/core/log.h"
+
+#include <algorithm>
+#include <chrono>
+
+namespace landmarker {
+namespace {
+
+double SecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+bool PassesForestFilter(const ClusterGeometry& g, const DetectOptions& o) {
+  return g.height >= o.filter_min_height && g.xy_extent <= o.filter_max_xy_extent &&
+         g.base_gap <= o.filter_max_base_gap;
+}
+
+void DecideByRules(const DetectionOptions& options, DetectionResult& result) {
+  result.class_names = {"pole"};
+  for (std::size_t c = 0; c < result.segmentation.clusters.size(); ++c) {
+    ClusterDecision& d = result.decisions[c];
+    d.candidate = true;
+    if (IsRulePole(result.segmentation.clusters[c].geometry, options.rules)) {
+      d.class_name = "pole";
+      d.class_index = 0;
+      d.score = 1.0;
+    }
+  }
+}
+
+void DecideByForest(const PointCloud& map, const DetectionOptions& options,
+                    const ForestModel& model, DetectionResult& result) {
+  result.model_classes = model.class_names();
+  for (const auto& name : result.model_classes) {
+    if (name != "none") result.class_names.push_back(name);
+  }
+  std::vector<std::size_t> candidates;
+  std::vector<PointCloud> objects;
+  for (std::size_t c = 0; c < result.segmentation.clusters.size(); ++c) {
+    const Cluster& cluster = result.segmentation.clusters[c];
+    if (!PassesForestFilter(cluster.geometry, options.detect)) continue;
+    result.decisions[c].candidate = true;
+    candidates.push_back(c);
+    PointCloud object;
+    object.origin = map.origin;
+    object.points.reserve(cluster.indices.size());
+    for (std::uint32_t i : cluster.indices) object.points.push_back(map.points[i]);
+    objects.push_back(std::move(object));
+  }
+  LogInfo("forest: {} of {} clusters pass the filter", candidates.size(),
+          result.segmentation.clusters.size());
+  const std::vector<ClassScores> scores = ClassifyObjects(model, objects);
+  for (std::size_t k = 0; k < candidates.size(); ++k) {
+    ClusterDecision& d = result.decisions[candidates[k]];
+    d.per_class = scores[k].per_class;
+    d.score = scores[k].score;
+    const auto it = std::find(result.class_names.begin(), result.class_names.end(),
+                              scores[k].class_name);
+    if (it == result.class_names.end() || d.score < options.detect.min_score) continue;
+    d.class_name = *it;
+    d.class_index = static_cast<int>(it - result.class_names.begin());
+  }
+}
+
+}  // namespace
+
+std::vector<std::string> DetectionOptions::Check() {
+  std::vector<std::string> problems;
+  auto add = [&](const char* section, std::vector<std::string> found) {
+    for (auto& p : found) problems.push_back(std::string(section) + "." + p);
+  };
+  add("outliers", CheckFields(segmentation.outliers));
+  add("don", segmentation.don.Check());
+  add("clustering", segmentation.clustering.Check());
+  add("columns", CheckFields(segmentation.columns));
+  add("stitching", CheckFields(segmentation.stitching));
+  add("geometry", CheckFields(segmentation.geometry));
+  add("rules", CheckFields(rules));
+  add("detect", CheckFields(detect));
+  return problems;
+}
+
+DetectionResult DetectLandmarks(const PointCloud& map, const DetectionOptions& options,
+                                const ForestModel* model) {
+  const auto start = std::chrono::steady_clock::now();
+  const bool forest = options.detect.method != "rules";
+  if (forest && model == nullptr) throw UsageError("detect: method forest needs a model");
+  DetectionResult result;
+  result.method = forest ? "forest" : "rules";
+  result.segmentation = Segment(map, options.segmentation);
+  result.decisions.resize(result.segmentation.clusters.size());
+  for (std::size_t c = 0; c < result.decisions.size(); ++c) {
+    result.decisions[c].cluster_id = static_cast<int>(c) + 1;
+  }
+  const auto classify_start = std::chrono::steady_clock::now();
+  if (forest) {
+    DecideByForest(map, options, *model, result);
+  } else {
+    DecideByRules(options, result);
+  }
+  result.seconds_classify = SecondsSince(classify_start);
+
+  result.landmarks.frame = "map";
+  result.landmarks.map_offset = map.origin;
+  for (std::size_t c = 0; c < result.decisions.size(); ++c) {
+    const ClusterDecision& d = result.decisions[c];
+    if (d.class_index < 0) continue;
+    const ClusterGeometry& g = result.segmentation.clusters[c].geometry;
+    Landmark l;
+    l.id = static_cast<int>(result.landmarks.landmarks.size()) + 1;
+    l.class_name = d.class_name;
+    l.score = d.score;
+    l.centroid = g.centroid;
+    l.base = g.base;
+    l.height = g.height;
+    l.diameter = g.diameter;
+    l.num_points = g.num_points;
+    l.cluster_id = d.cluster_id;
+    result.landmarks.landmarks.push_back(l);
+  }
+  result.seconds_total = SecondsSince(start);
+  return result;
+}
+
+}  // namespace landmarker

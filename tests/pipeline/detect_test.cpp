@@ -1,0 +1,161 @@
+#include "landmarker/pipeline/detect.h"
+
+#include "../segmentation/scenes.h"
+#include "landmarker/core/error.h"
+#include "landmarker/core/atomic_file.h"
+#include "landmarker/io/cloud_io.h"
+#include "landmarker/pipeline/detect_outputs.h"
+#include "test_support.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+
+namespace landmarker {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// Ground, a wall, a 5 m pole at (-2, 1) and a 1.2 m bollard at (2, -3).
+PointCloud StreetScene() {
+  PointCloud map;
+  test::AddPlane(map.points, -8, 8, -8, 8, 0.0, 0.08, 0.01, 1);
+  test::AddWall(map.points, 4.0, -8, 8, 0.0, 4.0, 0.08, 0.01, 2);
+  test::AddCylinder(map.points, -2, 1, 0.1, 0.05, 5.0, 0.05, 16, 0.003, 3);
+  test::AddCylinder(map.points, 2, -3, 0.1, 0.05, 1.2, 0.05, 16, 0.003, 4);
+  return map;
+}
+
+DetectionOptions Rules() {
+  DetectionOptions options;
+  options.detect.method = "rules";
+  return options;
+}
+
+TEST(Detect, RulesFindThePoleNotTheBollard) {
+  const PointCloud map = StreetScene();
+  const DetectionResult result = DetectLandmarks(map, Rules(), nullptr);
+  EXPECT_EQ(result.method, "rules");
+  EXPECT_EQ(result.class_names, std::vector<std::string>{"pole"});
+  ASSERT_EQ(result.landmarks.landmarks.size(), 1u);
+  const Landmark& pole = result.landmarks.landmarks[0];
+  EXPECT_EQ(pole.id, 1);
+  EXPECT_EQ(pole.class_name, "pole");
+  EXPECT_NEAR(pole.centroid.x(), -2.0, 0.03);
+  EXPECT_NEAR(pole.centroid.y(), 1.0, 0.03);
+  EXPECT_NEAR(pole.height, 5.0, 0.15);
+  EXPECT_NEAR(pole.diameter, 0.2, 0.03);
+  EXPECT_NEAR(pole.base.z(), 0.0, 0.05);
+  ASSERT_GE(pole.cluster_id, 1);
+  EXPECT_EQ(result.decisions[static_cast<std::size_t>(pole.cluster_id - 1)].class_index, 0);
+  EXPECT_EQ(result.decisions.size(), result.segmentation.clusters.size());
+}
+
+TEST(Detect, ForestWithoutModelIsAnError) {
+  DetectionOptions options;
+  try {
+    DetectLandmarks(StreetScene(), options, nullptr);
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.exit_code(), 2);
+  }
+}
+
+TEST(Detect, OptionCheckFindsCrossFieldProblems) {
+  DetectionOptions options;
+  options.segmentation.don.radius_large = 0.1;
+  options.segmentation.clustering.max_points = 5;
+  const auto problems = options.Check();
+  EXPECT_THAT(problems, ::testing::Contains(::testing::HasSubstr("don.radius_large")));
+  EXPECT_THAT(problems, ::testing::Contains(::testing::HasSubstr("clustering.max_points")));
+}
+
+TEST(DetectOutputs, FilesAgreeWithTheResult) {
+  PointCloud map = StreetScene();
+  map.origin = {1000.0, 2000.0, 100.0};
+  const DetectionResult result = DetectLandmarks(map, Rules(), nullptr);
+  const fs::path dir = test::ScratchDir();
+  const GeoPoint origin{49.0, 8.4, 110.0};
+  WriteDetectionOutputs(dir, map, result, origin);
+
+  const LandmarkSet landmarks = ReadLandmarksJson(dir / "landmarks.json");
+  ASSERT_EQ(landmarks.landmarks.size(), 1u);
+  ASSERT_TRUE(landmarks.origin.has_value());
+  EXPECT_DOUBLE_EQ(landmarks.origin->latitude, 49.0);
+  EXPECT_EQ(landmarks.map_offset, map.origin);
+
+  const auto geojson = nlohmann::json::parse(ReadFileToString(dir / "landmarks.geojson"));
+  ASSERT_EQ(geojson["features"].size(), 1u);
+  const auto coordinates = geojson["features"][0]["geometry"]["coordinates"];
+  const GeoPoint expected = GeodeticFromEnu(origin, landmarks.landmarks[0].centroid + map.origin);
+  EXPECT_NEAR(coordinates[0].get<double>(), expected.longitude, 1e-9);
+  EXPECT_NEAR(coordinates[1].get<double>(), expected.latitude, 1e-9);
+
+  std::ifstream csv(dir / "clusters.csv");
+  std::string header;
+  std::getline(csv, header);
+  std::string joined;
+  for (const auto& c : kClusterCsvColumns) joined += (joined.empty() ? "" : ",") + c;
+  EXPECT_EQ(header, joined);
+  EXPECT_EQ(header.rfind("cluster_id,class,", 0), 0u);
+  int rows = 0, poles = 0;
+  for (std::string line; std::getline(csv, line); ++rows) {
+    std::stringstream s(line);
+    std::string id, cls;
+    std::getline(s, id, ',');
+    std::getline(s, cls, ',');
+    EXPECT_EQ(std::stoi(id), rows + 1);
+    poles += cls == "pole";
+  }
+  EXPECT_EQ(rows, static_cast<int>(result.segmentation.clusters.size()));
+  EXPECT_EQ(poles, 1);
+
+  const PointCloud clusters = ReadCloud(dir / "clusters.pcd");
+  std::size_t total = 0;
+  for (const auto& c : result.segmentation.clusters) total += c.indices.size();
+  ASSERT_EQ(clusters.size(), total);
+  EXPECT_NEAR((clusters.origin - map.origin).norm(), 0.0, 1e-6);
+  const auto channel = [&](const std::string& name) -> const std::vector<float>* {
+    for (const auto& e : clusters.extra) {
+      if (e.name == name) return &e.values;
+    }
+    return nullptr;
+  };
+  ASSERT_NE(channel("cluster"), nullptr);
+  ASSERT_NE(channel("class"), nullptr);
+  const auto& cls = *channel("class");
+  EXPECT_EQ(std::count(cls.begin(), cls.end(), 0.0f),
+            static_cast<long>(result.segmentation.clusters[static_cast<std::size_t>(
+                                  result.landmarks.landmarks[0].cluster_id - 1)].indices.size()));
+  EXPECT_EQ(std::count(cls.begin(), cls.end(), 0.0f) + std::count(cls.begin(), cls.end(), -1.0f),
+            static_cast<long>(cls.size()));
+}
+
+TEST(DetectOutputs, NoOriginNoGeoJson) {
+  const fs::path dir = test::ScratchDir();
+  WriteFileAtomic(dir / "landmarks.geojson", "stale");
+  const PointCloud map = StreetScene();
+  WriteDetectionOutputs(dir, map, DetectLandmarks(map, Rules(), nullptr), std::nullopt);
+  EXPECT_FALSE(fs::exists(dir / "landmarks.geojson"));
+  EXPECT_FALSE(ReadLandmarksJson(dir / "landmarks.json").origin.has_value());
+}
+
+TEST(DetectOutputs, MapOriginFromTheJsonBesideTheMap) {
+  const fs::path dir = test::ScratchDir();
+  EXPECT_FALSE(ReadMapOrigin(dir / "map.pcd").has_value());
+  WriteFileAtomic(dir / "map.json", R"({"frame": "enu", "origin": {"latitude": 49.01, "longitude": 8.43, "altitude": 116.4}})");
+  const auto origin = ReadMapOrigin(dir / "map.pcd");
+  ASSERT_TRUE(origin.has_value());
+  EXPECT_DOUBLE_EQ(origin->longitude, 8.43);
+  WriteFileAtomic(dir / "other.json", R"({"origin": null})");
+  EXPECT_FALSE(ReadMapOrigin(dir / "other.pcd").has_value());  // other.json wins over map.json
+  WriteFileAtomic(dir / "bad.json", R"({"origin": {"latitude": "north"}})");
+  EXPECT_THROW(ReadMapOrigin(dir / "bad.pcd"), Error);
+}
+
+}  // namespace
+}  // namespace landmarker

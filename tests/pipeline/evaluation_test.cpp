@@ -1,0 +1,116 @@
+#include "landmarker/pipeline/evaluation.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+
+namespace landmarker {
+namespace {
+
+Landmark At(int id, const std::string& cls, double x, double y, double height = 0.0) {
+  Landmark l;
+  l.id = id;
+  l.class_name = cls;
+  l.centroid = {x, y, 1.0};
+  l.height = height;
+  return l;
+}
+
+LandmarkSet Set(std::vector<Landmark> landmarks) {
+  LandmarkSet set;
+  set.landmarks = std::move(landmarks);
+  return set;
+}
+
+TEST(Evaluation, CountsAndRatesPerClass) {
+  const LandmarkSet truth = Set({At(1, "pole", 0, 0, 5.0), At(2, "pole", 10, 0, 4.0),
+                                 At(3, "pole", 20, 0), At(4, "tree", 0, 10)});
+  const LandmarkSet dets = Set({At(1, "pole", 0.3, 0, 5.5), At(2, "pole", 10, 0.8, 4.1),
+                                At(3, "pole", 30, 0), At(4, "tree", 0, 12)});
+  const EvaluationReport r = EvaluateLandmarks(dets, truth, {});
+  ASSERT_EQ(r.classes.size(), 2u);
+  const ClassEvaluation& pole = r.classes[0];
+  EXPECT_EQ(pole.class_name, "pole");
+  EXPECT_EQ(pole.true_positives, 2);
+  EXPECT_EQ(pole.false_positives, 1);
+  EXPECT_EQ(pole.false_negatives, 1);
+  EXPECT_DOUBLE_EQ(pole.precision, 2.0 / 3.0);
+  EXPECT_DOUBLE_EQ(pole.recall, 2.0 / 3.0);
+  EXPECT_DOUBLE_EQ(pole.f1, 2.0 / 3.0);
+  EXPECT_DOUBLE_EQ(pole.median_xy_error, 0.55);   // of 0.3 and 0.8
+  EXPECT_DOUBLE_EQ(pole.median_height_error, 0.3);  // of 0.5 and 0.1
+  const ClassEvaluation& tree = r.classes[1];
+  EXPECT_EQ(tree.true_positives, 0);  // 2 m away: beyond max_distance
+  EXPECT_EQ(tree.false_positives, 1);
+  EXPECT_EQ(tree.false_negatives, 1);
+  EXPECT_TRUE(std::isnan(tree.median_xy_error));
+  EXPECT_EQ(r.overall.true_positives, 2);
+  EXPECT_EQ(r.overall.false_positives, 2);
+}
+
+TEST(Evaluation, MatchingIsOneToOneClosestFirst) {
+  // Two detections near one pole: only one can claim it; the closer one wins.
+  const LandmarkSet truth = Set({At(1, "pole", 0, 0), At(2, "pole", 1.2, 0)});
+  const LandmarkSet dets = Set({At(7, "pole", 0.6, 0), At(8, "pole", 0.1, 0)});
+  const EvaluationReport r = EvaluateLandmarks(dets, truth, {});
+  EXPECT_EQ(r.classes[0].true_positives, 2);  // 8 -> 1 (0.1 m), then 7 -> 2 (0.6 m)
+  ASSERT_EQ(r.matches.size(), 2u);
+  EXPECT_EQ(r.matches[0].detection_id, 8);
+  EXPECT_EQ(r.matches[0].ground_truth_id, 1);
+  EXPECT_EQ(r.matches[1].detection_id, 7);
+  EXPECT_EQ(r.matches[1].ground_truth_id, 2);
+  const EvaluationReport one = EvaluateLandmarks(Set({At(1, "pole", 0.5, 0), At(2, "pole", -0.5, 0)}),
+                                                 Set({At(1, "pole", 0, 0)}), {});
+  EXPECT_EQ(one.classes[0].true_positives, 1);
+  EXPECT_EQ(one.classes[0].false_positives, 1);
+}
+
+TEST(Evaluation, RangeClassesAndAliases) {
+  const LandmarkSet truth = Set({At(1, "pole", 1, 0), At(2, "pole", 40, 0), At(3, "pole", 5, 5)});
+  const LandmarkSet dets = Set({At(1, "pole", 1, 0), At(2, "pole", 40, 0), At(3, "tree", 5, 5.2),
+                                At(4, "car", 3, 3)});
+  EvaluationOptions options;
+  options.range = 25.0;
+  options.classes = {"pole"};
+  EvaluationReport r = EvaluateLandmarks(dets, truth, options);
+  ASSERT_EQ(r.classes.size(), 1u);
+  EXPECT_EQ(r.classes[0].true_positives, 1);
+  EXPECT_EQ(r.classes[0].false_negatives, 1);  // the tree is not a pole
+  EXPECT_EQ(r.ground_truth_considered, 2);
+  options.aliases = {{"tree", "pole"}};
+  r = EvaluateLandmarks(dets, truth, options);
+  EXPECT_EQ(r.classes[0].true_positives, 2);
+  EXPECT_EQ(r.classes[0].false_negatives, 0);
+  options.center = {40, 0};
+  options.range = 1.0;
+  r = EvaluateLandmarks(dets, truth, options);
+  EXPECT_EQ(r.classes[0].true_positives, 1);
+  EXPECT_EQ(r.detections_considered, 1);
+}
+
+TEST(Evaluation, EmptySetsGiveZerosNotNans) {
+  const EvaluationReport r = EvaluateLandmarks(Set({}), Set({At(1, "pole", 0, 0)}), {});
+  ASSERT_EQ(r.classes.size(), 1u);
+  EXPECT_EQ(r.classes[0].false_negatives, 1);
+  EXPECT_EQ(r.classes[0].precision, 0.0);
+  EXPECT_EQ(r.classes[0].f1, 0.0);
+  EXPECT_TRUE(EvaluateLandmarks(Set({}), Set({}), {}).classes.empty());
+}
+
+TEST(Evaluation, TableAndJson) {
+  const LandmarkSet truth = Set({At(1, "pole", 0, 0)});
+  const LandmarkSet dets = Set({At(1, "pole", 0.2, 0)});
+  EvaluationOptions options;
+  const EvaluationReport r = EvaluateLandmarks(dets, truth, options);
+  EXPECT_THAT(FormatEvaluationTable(r), ::testing::HasSubstr("pole"));
+  const auto json = nlohmann::json::parse(EvaluationToJson(r, options));
+  EXPECT_EQ(json["classes"][0]["tp"], 1);
+  EXPECT_DOUBLE_EQ(json["classes"][0]["f1"].get<double>(), 1.0);
+  EXPECT_TRUE(json["classes"][0]["median_height_error"].is_null());
+  EXPECT_EQ(json["matches"][0]["ground_truth_id"], 1);
+}
+
+}  // namespace
+}  // namespace landmarker

@@ -1,0 +1,81 @@
+// landmarker eval: precision / recall / F1 of detected landmarks against ground truth.
+#include "cli.h"
+
+#include "landmarker/core/error.h"
+#include "landmarker/io/landmarks_json.h"
+#include "landmarker/pipeline/evaluation.h"
+
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <sstream>
+
+namespace landmarker::cli {
+namespace {
+
+std::vector<std::string> SplitList(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream s(text);
+  for (std::string item; std::getline(s, item, ',');) {
+    if (!item.empty()) out.push_back(item);
+  }
+  return out;
+}
+
+int RunEval(Invocation& invocation) {
+  const std::string landmarks_path = invocation.Require("--landmarks");
+  const std::string truth_path = invocation.Require("--ground-truth");
+  EvaluationOptions options;
+  options.max_distance = invocation.GetDouble("--max-distance", 1.0);
+  if (!(options.max_distance > 0.0)) throw UsageError("--max-distance must be positive");
+  options.range = invocation.GetDouble("--range", 0.0);
+  if (options.range < 0.0) throw UsageError("--range must not be negative");
+  if (auto center = invocation.Get("--center")) {
+    const auto parts = SplitList(*center);
+    try {
+      if (parts.size() != 2) throw std::invalid_argument("count");
+      options.center = {std::stod(parts[0]), std::stod(parts[1])};
+    } catch (const std::exception&) {
+      throw UsageError(fmt::format("--center needs X,Y, got '{}'", *center));
+    }
+  }
+  if (auto classes = invocation.Get("--classes")) options.classes = SplitList(*classes);
+  for (const auto& alias : invocation.All("--alias")) {
+    const auto eq = alias.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == alias.size()) {
+      throw UsageError(fmt::format("--alias needs FROM=TO, got '{}'", alias));
+    }
+    options.aliases.emplace_back(alias.substr(0, eq), alias.substr(eq + 1));
+  }
+  const LandmarkSet detections = ReadLandmarksJson(landmarks_path);
+  const LandmarkSet truth = ReadLandmarksJson(truth_path);
+  const EvaluationReport report = EvaluateLandmarks(detections, truth, options);
+  const std::string text = invocation.Has("--json") ? EvaluationToJson(report, options)
+                                                    : FormatEvaluationTable(report);
+  std::fputs(text.c_str(), stdout);
+  return 0;
+}
+
+const bool kRegistered = Register({
+    .name = "eval",
+    .summary = "precision, recall and F1 of landmarks against ground truth",
+    .description =
+        "Matches detections to ground truth one-to-one per class in the xy plane (greedy: the\n"
+        "closest pair first) within --max-distance, and prints per class TP, FP, FN, precision,\n"
+        "recall, F1 and the median xy and height errors of the matches. Both files use the\n"
+        "landmarks.json schema (ground truth needs only class and centroid). --alias tree=pole\n"
+        "scores trees as poles (PRBonn's pole ground truth counts trunks as pole-like).\n"
+        "Make ground truth from labelled scans with 'landmarker gt-from-labels'.",
+    .options = {{"--landmarks", "FILE", "detected landmarks.json (required)"},
+                {"--ground-truth", "FILE", "ground-truth landmarks.json (required)"},
+                {"--max-distance", "M", "largest xy distance of a match (default 1.0)"},
+                {"--range", "M", "only landmarks within M of --center count (default: all)"},
+                {"--center", "X,Y", "center of --range in the map frame (default 0,0)"},
+                {"--classes", "A,B", "classes to score (default: all present)"},
+                {"--alias", "FROM=TO", "score class FROM as TO in both files", true},
+                {"--json", "", "machine-readable output"}},
+    .run = RunEval,
+});
+
+}  // namespace
+}  // namespace landmarker::cli
