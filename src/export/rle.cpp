@@ -27,6 +27,32 @@ Rle EncodeRle(const BinaryMask& mask) {
   return rle;
 }
 
+Rle EncodeRleOfCrop(const BinaryMask& crop, int x0, int y0, int width, int height) {
+  Rle rle{height, width, {}};
+  // Runs in column-major order: a pending run of `current` values, appended to as we walk.
+  std::uint8_t current = 0;
+  std::uint64_t run = 0;
+  auto add = [&](std::uint8_t v, std::uint64_t n) {
+    if (n == 0) return;
+    if (v != current) {
+      rle.counts.push_back(static_cast<std::uint32_t>(run));
+      run = 0;
+      current = v;
+    }
+    run += n;
+  };
+  const std::uint64_t h = static_cast<std::uint64_t>(height);
+  add(0, static_cast<std::uint64_t>(x0) * h);  // empty columns left of the crop
+  for (int x = 0; x < crop.width; ++x) {
+    add(0, static_cast<std::uint64_t>(y0));
+    for (int y = 0; y < crop.height; ++y) add(crop.at(x, y) ? 1 : 0, 1);
+    add(0, h - static_cast<std::uint64_t>(y0 + crop.height));
+  }
+  add(0, static_cast<std::uint64_t>(width - x0 - crop.width) * h);
+  rle.counts.push_back(static_cast<std::uint32_t>(run));
+  return rle;
+}
+
 BinaryMask DecodeRle(const Rle& rle) {
   BinaryMask mask(rle.width, rle.height);
   std::size_t position = 0;  // column-major index

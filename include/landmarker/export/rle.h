@@ -20,6 +20,10 @@ struct Rle {
 
 Rle EncodeRle(const BinaryMask& mask);
 BinaryMask DecodeRle(const Rle& rle);
+/// EncodeRle of a width x height image that is empty except for `crop` placed with its top-left
+/// pixel at (x0, y0) (the crop must lie inside the image); cost grows with the crop's area and
+/// the number of columns, not the image's area.
+Rle EncodeRleOfCrop(const BinaryMask& crop, int x0, int y0, int width, int height);
 /// The compressed counts string pycocotools writes ("counts" of a compressed RLE).
 std::string RleToString(const Rle& rle);
 /// Parses a compressed counts string; throws InputError(source, ...) if malformed or if the runs do

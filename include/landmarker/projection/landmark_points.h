@@ -1,0 +1,47 @@
+#pragma once
+// The 3D points of every landmark, in the map cloud's local coordinates, gathered once per run.
+// Rule (ProjectionOptions::landmark_points = auto):
+//   1. clusters: when a clusters cloud is given (detect's clusters.pcd beside landmarks.json),
+//      a landmark's points are those whose `cluster` channel equals its cluster_id;
+//   2. labels: otherwise, when the map carries labels whose instance ids (high 16 bits,
+//      SemanticKITTI encoding) are the landmark ids (ground-truth landmarks of a labelled map:
+//      at least half of the landmarks find points with their id near them), those points;
+//   3. cylinder: otherwise the map points inside the landmark's vertical cylinder
+//      (base, height, diameter, enlarged by cylinder_margin_m).
+// A landmark that gets no points from rule 1 or 2 falls back to rule 3.
+
+#include "landmarker/core/point_cloud.h"
+#include "landmarker/io/landmarks_json.h"
+#include "landmarker/projection/map_index.h"
+
+#include <Eigen/Core>
+
+#include <string>
+#include <vector>
+
+namespace landmarker {
+
+struct LandmarkCloud {
+  std::vector<Eigen::Vector3f> points;  ///< map cloud local coordinates [m]
+  std::vector<float> footprint;         ///< per point [m]
+  std::vector<Eigen::Vector3f> normal;  ///< per point, unit or zero (see MapIndex)
+  Eigen::Vector3f lo = Eigen::Vector3f::Zero();  ///< bounds [m]
+  Eigen::Vector3f hi = Eigen::Vector3f::Zero();
+  std::string source;                   ///< "clusters", "labels" or "cylinder"
+};
+
+struct LandmarkScene {
+  /// The landmarks with centroid and base moved into the map cloud's local coordinates.
+  std::vector<Landmark> landmarks;
+  std::vector<LandmarkCloud> clouds;    ///< parallel to landmarks
+  std::string source;                   ///< the rule used for most landmarks
+  int fallbacks = 0;                    ///< landmarks that fell back to the cylinder rule
+};
+
+/// Gathers the landmark points. `clusters` may be null (no clusters.pcd). Throws ConfigError for
+/// landmark_points = clusters without a clusters cloud or = labels without map labels.
+LandmarkScene BuildLandmarkScene(const LandmarkSet& set, const PointCloud& map,
+                                 const MapIndex& index, const PointCloud* clusters,
+                                 const ProjectionOptions& options = {});
+
+}  // namespace landmarker

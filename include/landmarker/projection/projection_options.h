@@ -1,0 +1,159 @@
+#pragma once
+// The `projection` configuration section: how map landmarks become per-image instance masks
+// (range limits, the depth buffer's point splats, occlusion tolerance, the mask method and the
+// rules that drop tiny or mostly hidden instances).
+
+#include "landmarker/config/fields.h"
+
+#include <string>
+#include <vector>
+
+namespace landmarker {
+
+struct ProjectionOptions {
+  static constexpr const char* kSectionDoc =
+      "labelling ('label'): map landmarks to instance masks in each camera image. A depth buffer\n"
+      "of the whole map (point splats sized by footprint and surface angle, gaps between scan\n"
+      "lines filled) decides what is visible. If landmarks bleed through walls or cars, raise\n"
+      "splat_scale or hole_fill_px; if thin poles behind things lose pixels, lower splat_scale.\n"
+      "depth_tolerance_* decide how far behind the nearest surface a point may be and still\n"
+      "count as visible. mask_method hull follows the outline of all the landmark's points (best\n"
+      "when the map saw it well), points only its visible points; min_area_px and\n"
+      "min_visible_fraction drop tiny or mostly hidden instances.";
+  /// Map points and landmarks further than this from the camera are ignored [m].
+  double max_range_m = 80.0;
+  /// Points closer than this in front of the camera are ignored (near plane) [m].
+  double min_depth_m = 0.5;
+  /// Side of the spatial grid cells the map is sorted into for frustum culling [m].
+  double grid_cell_m = 4.0;
+  /// Footprint of one map point (the surface it stands for, ~ the point spacing) [m];
+  /// 0 = estimate it per region from the map's density (see footprint_voxel_m).
+  double footprint_m = 0.0;
+  /// Voxel side of the density estimate: spacing = voxel / sqrt(points in the voxel) [m].
+  double footprint_voxel_m = 0.5;
+  /// Estimated footprints are clamped to [footprint_min_m, footprint_max_m] [m].
+  double footprint_min_m = 0.005;
+  double footprint_max_m = 0.4;
+  /// Splat side in the depth buffer = splat_scale * focal * footprint / depth [-].
+  double splat_scale = 1.25;
+  /// Largest splat side [px] (bounds the cost of points right in front of the camera).
+  int max_splat_px = 24;
+  /// Depth-buffer hole filling: a pixel with something nearer within this many pixels both above
+  /// and below it (or left and right) takes the farther of the two: it is a gap between scan
+  /// lines, not a view through the surface. 0 = off [px].
+  int hole_fill_px = 6;
+  /// A landmark point is hidden when the depth buffer holds something nearer by more than
+  /// max(depth_tolerance_m, depth_tolerance_rel * depth) [m], [-].
+  double depth_tolerance_m = 0.4;
+  double depth_tolerance_rel = 0.03;
+  /// How a landmark's mask is made: "hull" (hull of all its projected points, minus pixels where
+  /// something else is in front) or "points" (its visible points + morphological closing).
+  std::string mask_method = "hull";
+  /// Hull shape for mask_method = hull: "concave" (closing with a disc of
+  /// concave_edge_factor * point spacing, holes filled) or "convex".
+  std::string hull_shape = "concave";
+  /// In a mask each projected point covers a square of this many footprints (a LiDAR point
+  /// stands for the surface around it, so the outermost points lie inside the true outline) [-].
+  double point_extent = 1.0;
+  /// Concave hull: disc diameter in units of the landmark's projected point spacing [-].
+  double concave_edge_factor = 4.0;
+  /// Points method: closing kernel in units of the projected point spacing [-].
+  double closing_factor = 2.0;
+  /// Smallest/largest morphological kernel [px].
+  int min_kernel_px = 3;
+  int max_kernel_px = 41;
+  /// Instances with fewer mask pixels are dropped [px].
+  int min_area_px = 40;
+  /// Instances whose visible share of in-image points is lower are dropped [-].
+  double min_visible_fraction = 0.1;
+  /// Instances with fewer visible points are dropped [-].
+  int min_visible_points = 5;
+  /// Where each landmark's 3D points come from: auto (clusters.pcd beside the landmarks file,
+  /// else map points whose label instance id is the landmark id, else the cylinder), clusters,
+  /// labels or cylinder (map points inside the landmark's vertical cylinder).
+  std::string landmark_points = "auto";
+  /// Cylinder rule: margin added to the radius and to both ends [m].
+  double cylinder_margin_m = 0.2;
+  /// Distorted cameras: accept points whose normalised radius is at most this factor times the
+  /// radius of the image corners (and where the distortion polynomial is still monotonic) [-].
+  double distortion_radius_factor = 1.15;
+
+  void Visit(FieldVisitor& v) {
+    v.Field("max_range_m", max_range_m, "ignore map points and landmarks further away [m]",
+            Bounds{1.0, 1e4});
+    v.Field("min_depth_m", min_depth_m, "near plane: ignore points closer in front of the camera [m]",
+            Bounds{0.01, 100.0});
+    v.Field("grid_cell_m", grid_cell_m, "cell side of the culling grid the map is sorted into [m]",
+            Bounds{0.5, 100.0});
+    v.Field("footprint_m", footprint_m,
+            "surface one map point stands for (~ point spacing) [m]; 0 = estimate from density",
+            Bounds{0.0, 10.0});
+    v.Field("footprint_voxel_m", footprint_voxel_m,
+            "voxel of the density estimate: spacing = voxel / sqrt(points in voxel) [m]",
+            Bounds{0.05, 10.0});
+    v.Field("footprint_min_m", footprint_min_m, "lower clamp of estimated footprints [m]",
+            Bounds{0.001, 10.0});
+    v.Field("footprint_max_m", footprint_max_m, "upper clamp of estimated footprints [m]",
+            Bounds{0.001, 10.0});
+    v.Field("splat_scale", splat_scale,
+            "depth-buffer splat side = splat_scale * focal * footprint / depth [-]",
+            Bounds{0.1, 10.0});
+    v.Field("max_splat_px", max_splat_px, "largest splat side [px]", Bounds{1, 256});
+    v.Field("hole_fill_px", hole_fill_px,
+            "fill depth-buffer gaps enclosed by nearer pixels within this distance on both sides "
+            "(gaps between scan lines); 0 = off [px]",
+            Bounds{0, 64});
+    v.Field("depth_tolerance_m", depth_tolerance_m,
+            "occlusion: a point is hidden when something is nearer by more than "
+            "max(depth_tolerance_m, depth_tolerance_rel * depth) [m]",
+            Bounds{0.0, 100.0});
+    v.Field("depth_tolerance_rel", depth_tolerance_rel,
+            "occlusion: relative depth tolerance (see depth_tolerance_m) [-]", kUnit);
+    v.Field("mask_method", mask_method,
+            "hull = hull of all projected landmark points minus occluded pixels; points = "
+            "visible points + morphological closing",
+            {"hull", "points"});
+    v.Field("hull_shape", hull_shape,
+            "hull method: concave (closing by a disc, holes filled) or convex",
+            {"concave", "convex"});
+    v.Field("point_extent", point_extent,
+            "side of the square each projected point covers in a mask, in footprints [-]",
+            Bounds{0.0, 10.0});
+    v.Field("concave_edge_factor", concave_edge_factor,
+            "concave hull disc diameter in projected point spacings [-]", Bounds{1.0, 50.0});
+    v.Field("closing_factor", closing_factor,
+            "points method closing kernel in projected point spacings [-]", Bounds{0.5, 50.0});
+    v.Field("min_kernel_px", min_kernel_px, "smallest morphological kernel [px]", Bounds{1, 255});
+    v.Field("max_kernel_px", max_kernel_px, "largest morphological kernel [px]", Bounds{1, 255});
+    v.Field("min_area_px", min_area_px, "drop instances with fewer mask pixels [px]",
+            Bounds{1, 1e9});
+    v.Field("min_visible_fraction", min_visible_fraction,
+            "drop instances whose visible share of in-image points is lower [-]", kUnit);
+    v.Field("min_visible_points", min_visible_points, "drop instances with fewer visible points",
+            Bounds{1, 1e9});
+    v.Field("landmark_points", landmark_points,
+            "source of each landmark's 3D points: auto (clusters.pcd beside the landmarks, else "
+            "map labels whose instance id is the landmark id, else cylinder), clusters, labels, "
+            "cylinder (map points inside the base/height/diameter cylinder)",
+            {"auto", "clusters", "labels", "cylinder"});
+    v.Field("cylinder_margin_m", cylinder_margin_m,
+            "cylinder rule: margin added to the radius and both ends [m]", Bounds{0.0, 10.0});
+    v.Field("distortion_radius_factor", distortion_radius_factor,
+            "distorted cameras: keep points up to this factor x the image corners' normalised "
+            "radius (and only where the distortion is monotonic) [-]",
+            Bounds{1.0, 3.0});
+  }
+
+  /// Field violations plus cross-field rules ("key: problem").
+  std::vector<std::string> Check() {
+    auto problems = CheckFields(*this);
+    if (footprint_min_m > footprint_max_m) {
+      problems.push_back("footprint_min_m: must not exceed footprint_max_m");
+    }
+    if (min_kernel_px > max_kernel_px) problems.push_back("min_kernel_px: must not exceed max_kernel_px");
+    if (min_depth_m >= max_range_m) problems.push_back("min_depth_m: must be below max_range_m");
+    return problems;
+  }
+};
+
+}  // namespace landmarker

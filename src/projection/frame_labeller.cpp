@@ -1,0 +1,321 @@
+#include "landmarker/projection/frame_labeller.h"
+
+#include "landmarker/projection/camera_view.h"
+#include "landmarker/projection/mask_shapes.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+namespace landmarker {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double MillisecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+float Median(std::vector<float> values) {
+  if (values.empty()) return 0.0f;
+  const auto mid = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
+  std::nth_element(values.begin(), mid, values.end());
+  return *mid;
+}
+
+int OddKernel(double size, const ProjectionOptions& o) {
+  int k = static_cast<int>(std::lround(size));
+  k = std::clamp(k, o.min_kernel_px, o.max_kernel_px);
+  return k | 1;
+}
+
+int PixelOf(float u) { return static_cast<int>(std::floor(u + 0.5f)); }
+
+// A rectangle of the image [x0, x0 + w) x [y0, y0 + h).
+struct Roi {
+  int x0 = 0, y0 = 0, w = 0, h = 0;
+  bool empty() const { return w <= 0 || h <= 0; }
+  std::size_t Index(int x, int y) const { return static_cast<std::size_t>(y - y0) * w + (x - x0); }
+};
+
+// One landmark in this frame, from its projected points to its candidate mask.
+struct LandmarkFrame {
+  int k = -1;                          // landmark index; -1 = not in view
+  std::vector<ProjectedPoint> points;  // in front and within the (margin) field of view
+  std::vector<SplatSize> splats;
+  std::vector<float> footprint;
+  std::vector<std::uint8_t> visible;   // per point; 0 for points outside the image
+  int image_points = 0;
+  int visible_points = 0;
+  bool kept = false;                   // passed the visibility rules
+  Roi roi;
+  std::vector<float> own;              // own nearest depth per ROI pixel (kNoDepth: none)
+  std::vector<float> depth;            // own depth spread over the kernel, for cuts and overlaps
+  BinaryMask mask;                     // roi.w x roi.h
+};
+
+// The landmark's own depth over the ROI: the nearest of its splats per pixel.
+void RenderOwnDepth(LandmarkFrame& lf) {
+  const Roi& roi = lf.roi;
+  lf.own.assign(static_cast<std::size_t>(roi.w) * roi.h, kNoDepth);
+  for (std::size_t i = 0; i < lf.points.size(); ++i) {
+    const ProjectedPoint& p = lf.points[i];
+    int x0, x1, y0, y1;
+    SplatSpan(p.u, lf.splats[i].half_u, x0, x1);
+    SplatSpan(p.v, lf.splats[i].half_v, y0, y1);
+    x0 = std::max(x0, roi.x0);
+    y0 = std::max(y0, roi.y0);
+    x1 = std::min(x1, roi.x0 + roi.w - 1);
+    y1 = std::min(y1, roi.y0 + roi.h - 1);
+    for (int y = y0; y <= y1; ++y) {
+      float* row = lf.own.data() + roi.Index(x0, y);
+      for (int x = 0; x <= x1 - x0; ++x) row[x] = std::min(row[x], p.depth);
+    }
+  }
+}
+
+// Own depth spread by a square min filter of `kernel` px (separable: its cost does not grow
+// with the kernel), and `fallback` where there is still nothing.
+std::vector<float> SpreadDepth(const std::vector<float>& own, const Roi& roi, int kernel, float fallback) {
+  cv::Mat src(roi.h, roi.w, CV_32F, const_cast<float*>(own.data()));
+  cv::Mat spread;
+  if (kernel > 1) {
+    cv::erode(src, spread, cv::Mat::ones(kernel, kernel, CV_8U), cv::Point(-1, -1), 1,
+              cv::BORDER_CONSTANT, cv::Scalar(kNoDepth));
+  } else {
+    spread = src.clone();
+  }
+  std::vector<float> out(own.size());
+  for (int y = 0; y < roi.h; ++y) {
+    const float* row = spread.ptr<float>(y);
+    for (int x = 0; x < roi.w; ++x) {
+      out[static_cast<std::size_t>(y) * roi.w + x] = std::isfinite(row[x]) ? row[x] : fallback;
+    }
+  }
+  return out;
+}
+
+// Projects a landmark, decides which of its points are visible and builds its candidate mask.
+void ProcessLandmark(LandmarkFrame& lf, const LandmarkCloud& cloud, const CameraView& view,
+                     const DepthBuffer& depth, const ProjectionOptions& o) {
+  const int W = depth.width, H = depth.height;
+  const float focal = view.focal();
+  ProjectedPoint p;
+  for (std::size_t i = 0; i < cloud.points.size(); ++i) {
+    if (!view.Project(cloud.points[i], p)) continue;
+    lf.points.push_back(p);
+    lf.splats.push_back(SplatOf(p, view.RotateToCamera(cloud.normal[i]), cloud.footprint[i], focal, o));
+    lf.footprint.push_back(cloud.footprint[i]);
+  }
+  if (lf.points.empty()) return;
+
+  // Expected distance between neighbouring projected points, which sets the kernels.
+  std::vector<float> footprints = lf.footprint, depths;
+  depths.reserve(lf.points.size());
+  float zmin = kNoDepth;
+  for (const auto& q : lf.points) {
+    depths.push_back(q.depth);
+    zmin = std::min(zmin, q.depth);
+  }
+  const double spacing_px = focal * Median(footprints) / std::max(Median(depths), 1e-3f);
+  const bool hull = o.mask_method == "hull";
+  const int kernel = hull ? OddKernel(o.concave_edge_factor * spacing_px, o)
+                          : OddKernel(o.closing_factor * spacing_px, o);
+
+  // ROI: the points' splats, padded by the kernel, clipped to the image.
+  float umin = kNoDepth, umax = -kNoDepth, vmin = kNoDepth, vmax = -kNoDepth;
+  for (std::size_t i = 0; i < lf.points.size(); ++i) {
+    umin = std::min(umin, lf.points[i].u - lf.splats[i].half_u);
+    umax = std::max(umax, lf.points[i].u + lf.splats[i].half_u);
+    vmin = std::min(vmin, lf.points[i].v - lf.splats[i].half_v);
+    vmax = std::max(vmax, lf.points[i].v + lf.splats[i].half_v);
+  }
+  const int x0 = std::max(0, static_cast<int>(std::floor(umin)) - kernel);
+  const int y0 = std::max(0, static_cast<int>(std::floor(vmin)) - kernel);
+  const int x1 = std::min(W - 1, static_cast<int>(std::ceil(umax)) + kernel);
+  const int y1 = std::min(H - 1, static_cast<int>(std::ceil(vmax)) + kernel);
+  lf.roi = {x0, y0, x1 - x0 + 1, y1 - y0 + 1};
+  if (lf.roi.empty()) return;
+  RenderOwnDepth(lf);
+
+  // A point is visible when the nearest thing at its pixel is (within tolerance) the landmark
+  // itself: the far side of a tree crown counts, a car in front does not.
+  lf.visible.assign(lf.points.size(), 0);
+  for (std::size_t i = 0; i < lf.points.size(); ++i) {
+    const ProjectedPoint& q = lf.points[i];
+    if (!view.InImage(q.u, q.v)) continue;
+    ++lf.image_points;
+    const int x = PixelOf(q.u), y = PixelOf(q.v);
+    const float mine = lf.own[lf.roi.Index(x, y)];
+    if (depth.at(x, y) >= mine - DepthTolerance(mine, o)) {
+      lf.visible[i] = 1;
+      ++lf.visible_points;
+    }
+  }
+  if (lf.image_points == 0 || lf.visible_points < o.min_visible_points ||
+      lf.visible_points < o.min_visible_fraction * lf.image_points) {
+    return;
+  }
+  lf.kept = true;
+
+  // The shape: hull of all points (their squares), or the visible points' squares closed.
+  std::vector<Eigen::Vector2f> uv;
+  std::vector<float> half;
+  const float extent = static_cast<float>(o.point_extent);
+  const Eigen::Vector2f origin(static_cast<float>(lf.roi.x0), static_cast<float>(lf.roi.y0));
+  for (std::size_t i = 0; i < lf.points.size(); ++i) {
+    if (!hull && !lf.visible[i]) continue;
+    uv.push_back(Eigen::Vector2f(lf.points[i].u, lf.points[i].v) - origin);
+    half.push_back(0.5f * extent * focal * lf.footprint[i] / lf.points[i].depth);
+  }
+  if (hull && o.hull_shape == "convex") {
+    lf.mask = ConvexHullMask(uv, half, lf.roi.w, lf.roi.h);
+  } else if (hull) {
+    lf.mask = FillHoles(SlabHull(uv, half, static_cast<float>(kernel), lf.roi.w, lf.roi.h));
+  } else {
+    BinaryMask marks(lf.roi.w, lf.roi.h);
+    for (std::size_t n = 0; n < uv.size(); ++n) {
+      int mx0, mx1, my0, my1;
+      SplatSpan(uv[n].x(), half[n], mx0, mx1);
+      SplatSpan(uv[n].y(), half[n], my0, my1);
+      for (int y = std::max(my0, 0); y <= std::min(my1, lf.roi.h - 1); ++y) {
+        for (int x = std::max(mx0, 0); x <= std::min(mx1, lf.roi.w - 1); ++x) marks.set(x, y);
+      }
+    }
+    lf.mask = CloseMask(marks, kernel);
+  }
+
+  // Cut: remove pixels where something else is clearly nearer than the landmark.
+  lf.depth = SpreadDepth(lf.own, lf.roi, kernel, zmin);
+  for (int y = 0; y < lf.roi.h; ++y) {
+    for (int x = 0; x < lf.roi.w; ++x) {
+      const std::size_t r = static_cast<std::size_t>(y) * lf.roi.w + x;
+      if (!lf.mask.pixels[r]) continue;
+      const float mine = lf.depth[r];
+      if (depth.at(lf.roi.x0 + x, lf.roi.y0 + y) < mine - DepthTolerance(mine, o)) {
+        lf.mask.pixels[r] = 0;
+      }
+    }
+  }
+}
+
+}  // namespace
+
+BinaryMask InstanceMask::FullMask(int width, int height) const {
+  BinaryMask full(width, height);
+  for (int y = 0; y < mask.height; ++y) {
+    for (int x = 0; x < mask.width; ++x) {
+      if (mask.at(x, y)) full.set(box.x + x, box.y + y);
+    }
+  }
+  return full;
+}
+
+FrameLabels LabelFrame(const LabelFrameInput& in, const ProjectionOptions& o) {
+  FrameLabels result;
+  const CameraModel& camera = in.camera;
+  const int W = camera.width, H = camera.height;
+
+  // 1. Depth buffer of the whole map.
+  auto start = Clock::now();
+  const CameraView map_view(camera, in.cam_from_map, o, 0.5 * o.max_splat_px + 1.0);
+  result.depth = RenderDepth(in.map, map_view, o, in.keep_depth_centres, &result.depth_stats);
+  result.timings.depth_ms = MillisecondsSince(start);
+
+  // 2-3. Landmarks in view (hull shapes need their points just outside the image too):
+  // visibility and candidate masks, independently per landmark.
+  start = Clock::now();
+  const CameraView view(camera, in.cam_from_map, o, 0.25 * std::max(W, H));
+  std::vector<LandmarkFrame> frames;
+  for (std::size_t k = 0; k < in.scene.clouds.size(); ++k) {
+    const LandmarkCloud& cloud = in.scene.clouds[k];
+    if (cloud.points.empty() || !view.BoxMayBeVisible(cloud.lo, cloud.hi)) continue;
+    frames.emplace_back();
+    frames.back().k = static_cast<int>(k);
+  }
+#pragma omp parallel for schedule(dynamic, 1)
+  for (std::size_t n = 0; n < frames.size(); ++n) {
+    ProcessLandmark(frames[n], in.scene.clouds[static_cast<std::size_t>(frames[n].k)], view,
+                    result.depth, o);
+  }
+  for (const LandmarkFrame& lf : frames) {
+    if (lf.image_points == 0) {
+      ++result.drops.not_in_image;
+    } else if (!lf.kept) {
+      ++result.drops.hidden;
+    }
+  }
+  result.timings.landmarks_ms = MillisecondsSince(start);
+
+  // 4. Overlaps: each pixel goes to the nearest landmark there (ties: the earlier landmark).
+  start = Clock::now();
+  std::vector<float> claim(static_cast<std::size_t>(W) * H, kNoDepth);
+  std::vector<int> claimant(claim.size(), -1);
+  const auto pixel = [W](int x, int y) { return static_cast<std::size_t>(y) * W + x; };
+  for (std::size_t n = 0; n < frames.size(); ++n) {
+    const LandmarkFrame& lf = frames[n];
+    if (!lf.kept) continue;
+    for (int y = 0; y < lf.roi.h; ++y) {
+      for (int x = 0; x < lf.roi.w; ++x) {
+        const std::size_t r = static_cast<std::size_t>(y) * lf.roi.w + x;
+        if (!lf.mask.pixels[r]) continue;
+        const std::size_t j = pixel(lf.roi.x0 + x, lf.roi.y0 + y);
+        if (lf.depth[r] < claim[j]) {
+          claim[j] = lf.depth[r];
+          claimant[j] = static_cast<int>(n);
+        }
+      }
+    }
+  }
+  for (std::size_t n = 0; n < frames.size(); ++n) {
+    LandmarkFrame& lf = frames[n];
+    if (!lf.kept) continue;
+    BinaryMask& mask = lf.mask;
+    for (int y = 0; y < lf.roi.h; ++y) {
+      for (int x = 0; x < lf.roi.w; ++x) {
+        const std::size_t r = static_cast<std::size_t>(y) * lf.roi.w + x;
+        if (mask.pixels[r] && claimant[pixel(lf.roi.x0 + x, lf.roi.y0 + y)] != static_cast<int>(n)) {
+          mask.pixels[r] = 0;
+        }
+      }
+    }
+    const std::int64_t area = mask.Area();
+    if (area < o.min_area_px) {
+      ++result.drops.small;
+      continue;
+    }
+    const PixelBox local = mask.Box();
+    InstanceMask inst;
+    inst.landmark_index = lf.k;
+    inst.landmark_id = in.scene.landmarks[static_cast<std::size_t>(lf.k)].id;
+    inst.box = {lf.roi.x0 + local.x, lf.roi.y0 + local.y, local.w, local.h};
+    inst.mask = BinaryMask(local.w, local.h);
+    for (int y = 0; y < local.h; ++y) {
+      const std::uint8_t* src = mask.pixels.data() + static_cast<std::size_t>(local.y + y) * mask.width + local.x;
+      std::copy(src, src + local.w, inst.mask.pixels.begin() + static_cast<std::ptrdiff_t>(y) * local.w);
+    }
+    inst.area = area;
+    std::vector<float> ranges, depths;
+    for (std::size_t i = 0; i < lf.points.size(); ++i) {
+      if (!lf.visible[i]) continue;
+      const ProjectedPoint& q = lf.points[i];
+      ranges.push_back(q.depth * std::sqrt(1.0f + q.x * q.x + q.y * q.y));
+      depths.push_back(lf.points[i].depth);
+    }
+    inst.distance_m = Median(ranges);
+    inst.depth_m = Median(depths);
+    inst.visible_points = lf.visible_points;
+    inst.image_points = lf.image_points;
+    inst.visible_fraction = static_cast<double>(lf.visible_points) / lf.image_points;
+    const bool at_border = inst.box.x == 0 || inst.box.y == 0 || inst.box.x + inst.box.w == W ||
+                           inst.box.y + inst.box.h == H;
+    inst.truncated = at_border && lf.image_points < static_cast<int>(lf.points.size());
+    result.instances.push_back(std::move(inst));
+  }
+  result.timings.overlap_ms = MillisecondsSince(start);
+  return result;
+}
+
+}  // namespace landmarker

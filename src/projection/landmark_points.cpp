@@ -1,0 +1,201 @@
+#include "landmarker/projection/landmark_points.h"
+
+#include "landmarker/core/error.h"
+#include "landmarker/core/log.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace landmarker {
+namespace {
+
+// The ground band: just above the base only points within the bare radius belong to the
+// landmark (the margin would take in the ground around its foot).
+constexpr double kGroundBand = 0.25;  // [m]
+constexpr double kGroundMargin = 0.02;  // [m]
+
+struct Cylinder {
+  Eigen::Vector2d axis;
+  double radius2;
+  double z_lo, z_hi;
+  double ground_z = -1e300;     // below this, radius2_ground applies
+  double ground_radius2 = 0.0;
+  bool Contains(const Eigen::Vector3f& p) const {
+    const double dx = p.x() - axis.x(), dy = p.y() - axis.y();
+    const double r2 = dx * dx + dy * dy;
+    if (p.z() < z_lo || p.z() > z_hi || r2 > radius2) return false;
+    return p.z() >= ground_z || r2 <= ground_radius2;
+  }
+  Eigen::Vector3f lo() const {
+    const double r = std::sqrt(radius2);
+    return Eigen::Vector3d(axis.x() - r, axis.y() - r, z_lo).cast<float>();
+  }
+  Eigen::Vector3f hi() const {
+    const double r = std::sqrt(radius2);
+    return Eigen::Vector3d(axis.x() + r, axis.y() + r, z_hi).cast<float>();
+  }
+};
+
+Cylinder CylinderOf(const Landmark& l, double margin) {
+  const double bare = std::max(0.5 * l.diameter, 0.05);
+  const double radius = bare + margin;
+  const double height = std::max(l.height, 0.5);
+  Cylinder c{l.base.head<2>(), radius * radius, l.base.z() - margin, l.base.z() + height + margin};
+  c.ground_z = l.base.z() + kGroundBand;
+  c.ground_radius2 = (bare + kGroundMargin) * (bare + kGroundMargin);
+  return c;
+}
+
+bool BoxesOverlap(const Eigen::Vector3f& alo, const Eigen::Vector3f& ahi, const Eigen::Vector3f& blo,
+                  const Eigen::Vector3f& bhi) {
+  return (alo.array() <= bhi.array()).all() && (blo.array() <= ahi.array()).all();
+}
+
+void FinishBounds(LandmarkCloud& cloud) {
+  if (cloud.points.empty()) return;
+  cloud.lo = cloud.hi = cloud.points[0];
+  for (const auto& p : cloud.points) {
+    cloud.lo = cloud.lo.cwiseMin(p);
+    cloud.hi = cloud.hi.cwiseMax(p);
+  }
+}
+
+LandmarkCloud FromCylinder(const Landmark& l, const MapIndex& index, double margin) {
+  LandmarkCloud cloud;
+  cloud.source = "cylinder";
+  const Cylinder c = CylinderOf(l, margin);
+  const Eigen::Vector3f lo = c.lo(), hi = c.hi();
+  for (const MapCell& cell : index.cells) {
+    if (!BoxesOverlap(cell.lo, cell.hi, lo, hi)) continue;
+    for (std::uint32_t i = cell.begin; i < cell.end; ++i) {
+      if (!c.Contains(index.points[i])) continue;
+      cloud.points.push_back(index.points[i]);
+      cloud.footprint.push_back(index.footprint[i]);
+      cloud.normal.push_back(index.normal[i]);
+    }
+  }
+  FinishBounds(cloud);
+  return cloud;
+}
+
+const ExtraChannel* FindChannel(const PointCloud& cloud, const std::string& name) {
+  for (const auto& e : cloud.extra) {
+    if (e.name == name) return &e;
+  }
+  return nullptr;
+}
+
+// Landmark clouds by the `cluster` channel of detect's clusters cloud.
+std::vector<LandmarkCloud> FromClusters(const std::vector<Landmark>& landmarks,
+                                        const PointCloud& clusters, const Eigen::Vector3d& shift,
+                                        const ProjectionOptions& options) {
+  const ExtraChannel* channel = FindChannel(clusters, "cluster");
+  if (!channel) throw InputError("clusters cloud", "has no 'cluster' channel");
+  std::map<int, std::vector<std::size_t>> members;
+  for (std::size_t i = 0; i < clusters.size(); ++i) {
+    const float v = channel->values[i];
+    if (std::isfinite(v)) members[static_cast<int>(std::lround(v))].push_back(i);
+  }
+  const Eigen::Vector3f shift_f = shift.cast<float>();
+  std::vector<LandmarkCloud> clouds(landmarks.size());
+  for (std::size_t k = 0; k < landmarks.size(); ++k) {
+    clouds[k].source = "clusters";
+    const auto it = members.find(landmarks[k].cluster_id);
+    if (landmarks[k].cluster_id < 0 || it == members.end()) continue;
+    for (std::size_t i : it->second) clouds[k].points.push_back(clusters.points[i] + shift_f);
+    SurfaceEstimate surface = EstimateSurfaces(clouds[k].points, options);
+    clouds[k].footprint = std::move(surface.footprint);
+    clouds[k].normal = std::move(surface.normal);
+    FinishBounds(clouds[k]);
+  }
+  return clouds;
+}
+
+// Landmark clouds by the instance id in the map's labels; points further than `reach` from the
+// landmark's cylinder are ignored (an id that happens to match far away is not the landmark).
+std::vector<LandmarkCloud> FromLabels(const std::vector<Landmark>& landmarks, const PointCloud& map,
+                                      const MapIndex& index, double reach) {
+  std::map<int, std::size_t> by_id;
+  for (std::size_t k = 0; k < landmarks.size(); ++k) by_id[landmarks[k].id] = k;
+  std::vector<Cylinder> near(landmarks.size());
+  for (std::size_t k = 0; k < landmarks.size(); ++k) near[k] = CylinderOf(landmarks[k], reach);
+  std::vector<LandmarkCloud> clouds(landmarks.size());
+  for (auto& c : clouds) c.source = "labels";
+  for (std::size_t j = 0; j < index.size(); ++j) {
+    const int instance = static_cast<int>(map.label[index.map_index[j]] >> 16);
+    if (instance == 0) continue;
+    const auto it = by_id.find(instance);
+    if (it == by_id.end() || !near[it->second].Contains(index.points[j])) continue;
+    clouds[it->second].points.push_back(index.points[j]);
+    clouds[it->second].footprint.push_back(index.footprint[j]);
+    clouds[it->second].normal.push_back(index.normal[j]);
+  }
+  for (auto& c : clouds) FinishBounds(c);
+  return clouds;
+}
+
+std::size_t CountNonEmpty(const std::vector<LandmarkCloud>& clouds) {
+  return static_cast<std::size_t>(
+      std::count_if(clouds.begin(), clouds.end(), [](const LandmarkCloud& c) { return !c.points.empty(); }));
+}
+
+}  // namespace
+
+LandmarkScene BuildLandmarkScene(const LandmarkSet& set, const PointCloud& map,
+                                 const MapIndex& index, const PointCloud* clusters,
+                                 const ProjectionOptions& options) {
+  LandmarkScene scene;
+  // Landmark coordinates: map frame = local + map_offset; the cloud's local = map - origin.
+  const Eigen::Vector3d to_cloud = set.map_offset - map.origin;
+  for (Landmark l : set.landmarks) {
+    l.centroid += to_cloud;
+    l.base += to_cloud;
+    scene.landmarks.push_back(l);
+  }
+  const std::string& rule = options.landmark_points;
+  if (rule == "clusters" && !clusters) {
+    throw ConfigError("projection.landmark_points = clusters, but there is no clusters.pcd beside "
+                      "the landmarks file");
+  }
+  if (rule == "labels" && !map.has_label()) {
+    throw ConfigError("projection.landmark_points = labels, but the map has no label channel");
+  }
+
+  std::vector<LandmarkCloud> clouds;
+  if (clusters && (rule == "auto" || rule == "clusters")) {
+    clouds = FromClusters(scene.landmarks, *clusters, clusters->origin - map.origin, options);
+    scene.source = "clusters";
+  } else if (map.has_label() && (rule == "auto" || rule == "labels")) {
+    // Labels near the landmark: the landmark's cylinder grown by 2 m (the labelled object may be
+    // wider than the recorded diameter, e.g. a tree crown around its trunk).
+    clouds = FromLabels(scene.landmarks, map, index, options.cylinder_margin_m + 2.0);
+    const std::size_t matched = CountNonEmpty(clouds);
+    if (rule == "labels" || 2 * matched >= scene.landmarks.size()) {
+      scene.source = "labels";
+    } else {
+      LogInfo("map labels match only {} of {} landmark ids: using the cylinder rule", matched,
+              scene.landmarks.size());
+      clouds.clear();
+    }
+  }
+  if (clouds.empty()) {
+    clouds.resize(scene.landmarks.size());
+    scene.source = "cylinder";
+  }
+  for (std::size_t k = 0; k < scene.landmarks.size(); ++k) {
+    if (!clouds[k].points.empty()) continue;
+    clouds[k] = FromCylinder(scene.landmarks[k], index, options.cylinder_margin_m);
+    if (scene.source != "cylinder") ++scene.fallbacks;
+  }
+  scene.clouds = std::move(clouds);
+  if (scene.fallbacks > 0) {
+    LogWarn("{} of {} landmarks had no {} points and use the cylinder rule", scene.fallbacks,
+            scene.landmarks.size(), scene.source);
+  }
+  return scene;
+}
+
+}  // namespace landmarker

@@ -1,0 +1,247 @@
+// Known-answer tests of one-frame labelling against a ray-cast world: the exact instance image of
+// the camera is the ground truth the masks must match, with and without occluders.
+#include "landmarker/projection/frame_labeller.h"
+#include "mini_world.h"
+
+#include <gtest/gtest.h>
+
+#include <map>
+
+namespace landmarker {
+namespace {
+
+using test::MiniWorld;
+
+constexpr int kPole = 1;
+constexpr int kTree = 2;
+constexpr int kFarPole = 3;
+
+struct World {
+  MiniWorld world;
+  PointCloud map;
+  LandmarkSet landmarks;
+};
+
+Landmark MakeLandmark(int id, const std::string& cls, const Eigen::Vector3d& base, double height,
+                      double diameter) {
+  Landmark l;
+  l.id = id;
+  l.class_name = cls;
+  l.base = base;
+  l.centroid = base + Eigen::Vector3d(0, 0, 0.5 * height);
+  l.height = height;
+  l.diameter = diameter;
+  return l;
+}
+
+// A street: ground, a pole, a tree (trunk + crown, one instance), a far pole, scanned by a LiDAR
+// from three places along the road; then optional boxes (instance 0: cars, walls), scanned on
+// their own, as if they had arrived after the landmarks were mapped (the map holds the whole
+// landmark and the occluder, and only the camera's depth test can tell what it sees).
+World MakeWorld(const std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>>& boxes = {}) {
+  World w;
+  w.world.AddGround();
+  w.world.AddCylinder({12, 1.5, 0}, 0.12, 5.0, kPole);
+  w.world.AddCylinder({18, -3, 0}, 0.2, 2.8, kTree);
+  w.world.AddSphere({18, -3, 4.2}, 1.8, kTree);
+  w.world.AddCylinder({35, 4, 0}, 0.15, 6.0, kFarPole);
+  for (double x : {0.0, 3.0, 6.0}) {
+    w.world.Scan({x, 0.3, 1.73}, -60, 60, 0.08, -24, 26, 0.25, 60.0, w.map);
+  }
+  MiniWorld occluders;
+  for (const auto& [lo, hi] : boxes) {
+    w.world.AddBox(lo, hi, 0);
+    occluders.AddBox(lo, hi, 0);
+  }
+  for (double x : {0.0, 3.0}) occluders.Scan({x, 0.3, 1.73}, -60, 60, 0.08, -24, 26, 0.25, 60.0, w.map);
+  w.landmarks.landmarks = {MakeLandmark(kPole, "pole", {12, 1.5, 0}, 5.0, 0.24),
+                           MakeLandmark(kTree, "tree", {18, -3, 0}, 6.0, 3.6),
+                           MakeLandmark(kFarPole, "pole", {35, 4, 0}, 6.0, 0.3)};
+  return w;
+}
+
+struct Labelled {
+  FrameLabels labels;
+  std::vector<int> truth;
+  CameraModel camera;
+};
+
+Labelled Label(const World& w, const ProjectionOptions& options,
+               const Eigen::Isometry3d& cam_from_map = test::ForwardCamera({2, 0, 1.65})) {
+  Labelled out;
+  out.camera = test::KittiLikeCamera();
+  const MapIndex index = BuildMapIndex(w.map, options);
+  const LandmarkScene scene = BuildLandmarkScene(w.landmarks, w.map, index, nullptr, options);
+  out.labels = LabelFrame({index, scene, out.camera, cam_from_map}, options);
+  out.truth = w.world.Render(out.camera, cam_from_map);
+  return out;
+}
+
+const InstanceMask* Find(const FrameLabels& labels, int id) {
+  for (const auto& i : labels.instances) {
+    if (i.landmark_id == id) return &i;
+  }
+  return nullptr;
+}
+
+double IouWithTruth(const Labelled& l, int id) {
+  const InstanceMask* inst = Find(l.labels, id);
+  if (!inst) return 0.0;
+  return test::MaskIou(inst->FullMask(l.camera.width, l.camera.height),
+                       test::InstanceOf(l.truth, l.camera.width, l.camera.height, id));
+}
+
+double BoxIouWithTruth(const Labelled& l, int id) {
+  const InstanceMask* inst = Find(l.labels, id);
+  if (!inst) return 0.0;
+  return test::BoxIou(inst->box, test::InstanceOf(l.truth, l.camera.width, l.camera.height, id).Box());
+}
+
+ProjectionOptions Method(const std::string& method, const std::string& shape = "concave") {
+  ProjectionOptions o;
+  o.mask_method = method;
+  o.hull_shape = shape;
+  return o;
+}
+
+class EveryMethod : public ::testing::TestWithParam<std::pair<std::string, std::string>> {};
+
+TEST_P(EveryMethod, MasksMatchTheRayCastTruth) {
+  const World w = MakeWorld();
+  const Labelled l = Label(w, Method(GetParam().first, GetParam().second));
+  for (int id : {kPole, kTree, kFarPole}) {
+    const double iou = IouWithTruth(l, id);
+    // The convex hull of a tree fills the space between trunk and crown.
+    const double required = (GetParam().second == "convex" && id == kTree) ? 0.7 : 0.85;
+    EXPECT_GE(iou, required) << "landmark " << id;
+    EXPECT_GE(BoxIouWithTruth(l, id), 0.9) << "landmark " << id;
+  }
+  const InstanceMask* pole = Find(l.labels, kPole);
+  ASSERT_NE(pole, nullptr);
+  EXPECT_GT(pole->visible_fraction, 0.9);
+  EXPECT_TRUE(pole->truncated);  // its top (5 m) is above the image
+  EXPECT_EQ(pole->box.y, 0);
+  const InstanceMask* far_pole = Find(l.labels, kFarPole);
+  ASSERT_NE(far_pole, nullptr);
+  EXPECT_FALSE(far_pole->truncated);
+  EXPECT_NEAR(pole->distance_m, std::hypot(10.0, 1.5), 1.5);
+}
+
+INSTANTIATE_TEST_SUITE_P(Methods, EveryMethod,
+                         ::testing::Values(std::make_pair("hull", "concave"),
+                                           std::make_pair("hull", "convex"),
+                                           std::make_pair("points", "concave")));
+
+TEST(LabelFrame, ConcaveHullBeatsConvexOnATree) {
+  const World w = MakeWorld();
+  EXPECT_GT(IouWithTruth(Label(w, Method("hull", "concave")), kTree),
+            IouWithTruth(Label(w, Method("hull", "convex")), kTree) + 0.03);
+}
+
+TEST(LabelFrame, AHiddenLandmarkGetsNoAnnotation) {
+  // A wall between the camera and the pole, wider and taller than the pole's silhouette.
+  const World w = MakeWorld({{{7.0, 0.2, 0.0}, {7.3, 2.0, 4.5}}});
+  for (const char* method : {"hull", "points"}) {
+    const Labelled l = Label(w, Method(method));
+    EXPECT_EQ(test::InstanceOf(l.truth, l.camera.width, l.camera.height, kPole).Area(), 0);
+    EXPECT_EQ(Find(l.labels, kPole), nullptr) << method;
+    EXPECT_NE(Find(l.labels, kTree), nullptr) << method;
+  }
+}
+
+TEST(LabelFrame, APartlyHiddenLandmarkGetsOnlyItsVisiblePart) {
+  // A van in front of the lower half of the tree trunk and crown.
+  const World w = MakeWorld({{{13.0, -4.5, 0.0}, {15.0, -2.0, 2.6}}});
+  for (const char* method : {"hull", "points"}) {
+    const Labelled l = Label(w, Method(method));
+    const InstanceMask* tree = Find(l.labels, kTree);
+    ASSERT_NE(tree, nullptr) << method;
+    EXPECT_LT(tree->visible_fraction, 0.95) << method;
+    EXPECT_GE(IouWithTruth(l, kTree), 0.85) << method;
+    // No tree pixel where the truth shows the van.
+    const BinaryMask full = tree->FullMask(l.camera.width, l.camera.height);
+    const BinaryMask van = test::InstanceOf(l.truth, l.camera.width, l.camera.height, 0);
+    std::int64_t on_van = 0;
+    for (std::size_t i = 0; i < full.pixels.size(); ++i) on_van += full.pixels[i] && van.pixels[i];
+    EXPECT_LT(on_van, tree->area / 20) << method;
+  }
+}
+
+TEST(LabelFrame, ALandmarkAtTheBorderIsTruncated) {
+  const World w = MakeWorld();
+  // Turn right until the pole (8.5 deg left of the road from the camera) sits on the left image
+  // border, which is 40.2 deg off the optical axis.
+  const double yaw = -(40.2 - 8.5) * M_PI / 180.0;
+  const Labelled l = Label(w, Method("hull"), test::ForwardCamera({2, 0, 1.65}, yaw));
+  const InstanceMask* pole = Find(l.labels, kPole);
+  ASSERT_NE(pole, nullptr);
+  const BinaryMask truth = test::InstanceOf(l.truth, l.camera.width, l.camera.height, kPole);
+  ASSERT_GT(truth.Area(), 0);
+  EXPECT_TRUE(pole->truncated);
+  EXPECT_TRUE(pole->box.x == 0 || pole->box.x + pole->box.w == l.camera.width);
+  EXPECT_GE(IouWithTruth(l, kPole), 0.8);
+}
+
+TEST(LabelFrame, CylinderRuleFindsTheSameLandmarks) {
+  World w = MakeWorld();
+  w.map.label.clear();  // no labels: the cylinder rule takes over
+  ProjectionOptions o = Method("hull");
+  const MapIndex index = BuildMapIndex(w.map, o);
+  const LandmarkScene scene = BuildLandmarkScene(w.landmarks, w.map, index, nullptr, o);
+  EXPECT_EQ(scene.source, "cylinder");
+  const Labelled l = Label(w, o);
+  for (int id : {kPole, kTree, kFarPole}) EXPECT_GE(IouWithTruth(l, id), 0.8) << id;
+}
+
+TEST(LabelFrame, NothingBehindTheCamera) {
+  const World w = MakeWorld();
+  // Looking backwards along the road: every landmark is behind.
+  const Labelled l = Label(w, Method("hull"), test::ForwardCamera({2, 0, 1.65}, M_PI));
+  EXPECT_TRUE(l.labels.instances.empty());
+}
+
+}  // namespace
+}  // namespace landmarker
+#include <opencv2/imgcodecs.hpp>
+namespace landmarker {
+TEST(Debug, Dump) {
+  const World w = MakeWorld({{{13.0, -4.5, 0.0}, {15.0, -2.0, 2.6}}});
+  for (const char* method : {"hull", "points"}) {
+    const Labelled l = Label(w, Method(method));
+    cv::Mat img(l.camera.height, l.camera.width, CV_8UC3, cv::Scalar(0, 0, 0));
+    for (int y = 0; y < l.camera.height; ++y)
+      for (int x = 0; x < l.camera.width; ++x) {
+        const int t = l.truth[y * l.camera.width + x];
+        const float d = l.labels.depth.at(x, y);
+        img.at<cv::Vec3b>(y, x) = cv::Vec3b(std::isfinite(d) ? std::min(255.f, d * 5) : 0, t == kTree ? 255 : 0, 0);
+      }
+    for (const auto& inst : l.labels.instances) {
+      const BinaryMask m = inst.FullMask(l.camera.width, l.camera.height);
+      for (int y = 0; y < l.camera.height; ++y)
+        for (int x = 0; x < l.camera.width; ++x)
+          if (m.at(x, y)) img.at<cv::Vec3b>(y, x)[2] = 255;
+    }
+    cv::imwrite(std::string("/tmp/proj_debug_") + method + ".png", img);
+    const InstanceMask* t = Find(l.labels, kTree);
+    const BinaryMask full = t->FullMask(l.camera.width, l.camera.height);
+    for (int y = 100; y < 140; y += 2) {
+      printf("y %d:", y);
+      for (int x = 705; x < 745; x += 4) printf(" %c%c%5.1f", l.truth[y * l.camera.width + x] == kTree ? 'T' : '.', full.at(x, y) ? 'M' : '.', l.labels.depth.at(x, y));
+      printf("\n");
+    }
+  }
+}
+}
+namespace landmarker {
+TEST(Debug, Ious) {
+  for (int scene = 0; scene < 2; ++scene) {
+    const World w = scene == 0 ? MakeWorld() : MakeWorld({{{13.0, -4.5, 0.0}, {15.0, -2.0, 2.6}}, {{8, 0.5, 0}, {9, 2.5, 1.2}}});
+    for (auto [m, sh] : {std::pair{"hull", "concave"}, {"hull", "convex"}, {"points", "concave"}}) {
+      const Labelled l = Label(w, Method(m, sh));
+      printf("scene %d %s/%s:", scene, m, sh);
+      for (int id : {1, 2, 3}) printf(" %d: iou %.3f box %.3f", id, IouWithTruth(l, id), BoxIouWithTruth(l, id));
+      printf("  depth %.1f lm %.1f overlap %.1f ms\n", l.labels.timings.depth_ms, l.labels.timings.landmarks_ms, l.labels.timings.overlap_ms);
+    }
+  }
+}
+}

@@ -1,0 +1,129 @@
+// Hulls, rasterisation by pixel centres, closing and hole filling against brute-force answers.
+#include "landmarker/projection/mask_shapes.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+namespace landmarker {
+namespace {
+
+// 1 inside, 0 outside, -1 within 1e-3 px of an edge (either answer is right).
+int InsideConvex(const std::vector<Eigen::Vector2f>& poly, float x, float y) {
+  int sign = 0;
+  bool near_edge = false;
+  for (std::size_t i = 0; i < poly.size(); ++i) {
+    const Eigen::Vector2d a = poly[i].cast<double>(), b = poly[(i + 1) % poly.size()].cast<double>();
+    const double c = (b.x() - a.x()) * (y - a.y()) - (b.y() - a.y()) * (x - a.x());
+    if (std::abs(c) / (b - a).norm() < 1e-3) {
+      near_edge = true;
+      continue;
+    }
+    const int s = c > 0 ? 1 : -1;
+    if (sign == 0) sign = s;
+    if (s != sign) return 0;
+  }
+  return near_edge ? -1 : 1;
+}
+
+TEST(MaskShapes, ConvexHullOfASquareWithInteriorPoints) {
+  std::vector<Eigen::Vector2f> pts = {{0, 0}, {4, 0}, {4, 3}, {0, 3}, {2, 1}, {1, 2}, {2, 0}};
+  const auto hull = ConvexHull(pts);
+  EXPECT_EQ(hull.size(), 4u);  // the collinear (2, 0) and the interior points are dropped
+}
+
+TEST(MaskShapes, RasterisedHullIsExactlyThePixelCentresInside) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<float> coord(2.0f, 38.0f);
+  for (int trial = 0; trial < 20; ++trial) {
+    std::vector<Eigen::Vector2f> pts;
+    for (int i = 0; i < 12; ++i) pts.emplace_back(coord(rng), coord(rng));
+    const auto hull = ConvexHull(pts);
+    const BinaryMask mask = RasterizeConvexPolygon(hull, 40, 40);
+    int disagreements = 0;
+    for (int y = 0; y < 40; ++y) {
+      for (int x = 0; x < 40; ++x) {
+        const int inside = InsideConvex(hull, static_cast<float>(x), static_cast<float>(y));
+        if (inside >= 0) disagreements += (mask.at(x, y) != 0) != (inside == 1);
+      }
+    }
+    EXPECT_EQ(disagreements, 0) << "trial " << trial;
+  }
+}
+
+TEST(MaskShapes, SlabHullFollowsAnLShapeThatTheConvexHullFills) {
+  // Dense points of an L: a vertical bar x in [5, 8], y in [5, 35] and a foot x in [5, 30],
+  // y in [30, 35]. The convex hull fills the triangle above the foot; the slab hull does not.
+  std::vector<Eigen::Vector2f> pts;
+  for (float y = 5; y <= 35; y += 0.5f) {
+    for (float x = 5; x <= 8; x += 0.5f) pts.emplace_back(x, y);
+  }
+  for (float y = 30; y <= 35; y += 0.5f) {
+    for (float x = 5; x <= 30; x += 0.5f) pts.emplace_back(x, y);
+  }
+  BinaryMask truth(40, 40);
+  for (int y = 5; y <= 35; ++y) {
+    for (int x = 5; x <= 30; ++x) {
+      if (x <= 8 || y >= 30) truth.set(x, y);
+    }
+  }
+  const BinaryMask slab = SlabHull(pts, std::vector<float>(pts.size(), 0.0f), 3.0f, 40, 40);
+  const BinaryMask convex = RasterizeConvexPolygon(ConvexHull(pts), 40, 40);
+  auto wrong = [&](const BinaryMask& m) {
+    int n = 0;
+    for (std::size_t i = 0; i < m.pixels.size(); ++i) n += m.pixels[i] != truth.pixels[i];
+    return n;
+  };
+  EXPECT_LE(wrong(slab), 25);   // within one slab of the inner corner
+  EXPECT_GE(wrong(convex), 200);
+}
+
+TEST(MaskShapes, HullOfSquaresGrowsByTheHalfSides) {
+  const std::vector<Eigen::Vector2f> pts = {{10, 10}, {20, 10}, {20, 20}, {10, 20}, {15, 15}};
+  const BinaryMask grown =
+      RasterizeConvexPolygon(ConvexHullOfSquares(pts, std::vector<float>(5, 2.0f)), 40, 40);
+  EXPECT_EQ(grown.Area(), 15 * 15);  // centres 8..22 in both directions
+  EXPECT_EQ(grown.Box().x, 8);
+}
+
+TEST(MaskShapes, SlabHullSplitsPiecesFurtherApartThanTheGap) {
+  std::vector<Eigen::Vector2f> pts;
+  for (float y = 0; y <= 20; y += 1.0f) {
+    pts.emplace_back(2.0f, y);
+    pts.emplace_back(4.0f, y);
+    pts.emplace_back(14.0f, y);
+    pts.emplace_back(16.0f, y);
+  }
+  const BinaryMask m = SlabHull(pts, std::vector<float>(pts.size(), 0.0f), 4.0f, 20, 21);
+  EXPECT_TRUE(m.at(3, 10));
+  EXPECT_TRUE(m.at(15, 10));
+  EXPECT_FALSE(m.at(9, 10));  // the 10 px gap is not bridged
+}
+
+TEST(MaskShapes, ClosingBridgesGapsSmallerThanTheKernel) {
+  BinaryMask m(30, 10);
+  for (int x = 2; x < 28; x += 3) {
+    for (int y = 3; y < 7; ++y) m.set(x, y);
+  }
+  const BinaryMask closed = CloseMask(m, 5);
+  for (int x = 2; x < 26; ++x) EXPECT_TRUE(closed.at(x, 5)) << x;
+  EXPECT_FALSE(closed.at(15, 0));
+  EXPECT_EQ(CloseMask(m, 1), m);
+}
+
+TEST(MaskShapes, FillHolesFillsEnclosedPixelsOnly) {
+  BinaryMask ring(9, 9);
+  for (int i = 1; i < 8; ++i) {
+    ring.set(i, 1);
+    ring.set(i, 7);
+    ring.set(1, i);
+    ring.set(7, i);
+  }
+  const BinaryMask filled = FillHoles(ring);
+  EXPECT_TRUE(filled.at(4, 4));
+  EXPECT_FALSE(filled.at(0, 0));
+  EXPECT_EQ(filled.Area(), 49);
+}
+
+}  // namespace
+}  // namespace landmarker

@@ -1,0 +1,279 @@
+// bench_label_accuracy: scores a `landmarker label` output against the simulator's exact
+// ground truth (ground_truth/instances/<camera>/*.png): mean mask IoU and box IoU of matched
+// instances, the share of our annotations without a true counterpart, and the recall of true
+// instances with >= 200 pixels. Two views of the truth are reported:
+//   all        the rendered instance masks as they are;
+//   observed   only the pixels whose surface point the map observed (a map point within
+//              --reach m of the ray's hit, found by re-casting the simulated scene), i.e. what
+//              labelling from this map can know; parts the LiDAR never saw (the HDL-64E looks
+//              2 deg up at most, so crowns and pole tops above ~4 m are not in the map) are
+//              ignored on both sides.
+//
+// usage: bench_label_accuracy --sim SIM_DIR --labels LABEL_DIR [--map MAP] [--match id|iou]
+//                             [--reach 0.15] [--seed 1] [--dump DIR]
+//        bench_label_accuracy --labelled-map DRIVE OUT.pcd
+// The second form accumulates the drive's scans with their per-point labels (SemanticKITTI,
+// landmark id in the high 16 bits) into a map (first point per 5 cm voxel), so that labelling
+// can take each landmark's exact points (projection.landmark_points = labels) and the
+// projection step is measured apart from how well a rule finds the landmark's points.
+#include "landmarker/dataset/drive.h"
+#include "landmarker/export/coco.h"
+#include "landmarker/io/cloud_io.h"
+#include "landmarker/io/landmarks_json.h"
+#include "landmarker/projection/mask_eval.h"
+#include "landmarker/sim/ground_truth.h"
+#include "landmarker/sim/scene.h"
+#include "landmarker/sim/scene_options.h"
+
+#include <fmt/format.h>
+#include <opencv2/imgcodecs.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <map>
+#include <optional>
+#include <unordered_map>
+#include <unordered_set>
+
+using namespace landmarker;
+namespace fs = std::filesystem;
+
+namespace {
+
+// The map's points by voxel: "is there a map point within `reach` of p".
+class MapOccupancy {
+ public:
+  MapOccupancy(const PointCloud& map, double reach) : reach_(reach), origin_(map.origin) {
+    for (const auto& p : map.points) cells_[Key(p.cast<double>())].push_back(p);
+  }
+  bool Near(const Eigen::Vector3d& p_local) const {
+    const auto [x, y, z] = Cell(p_local);
+    const Eigen::Vector3f q = p_local.cast<float>();
+    for (int dx = -1; dx <= 1; ++dx) {
+      for (int dy = -1; dy <= 1; ++dy) {
+        for (int dz = -1; dz <= 1; ++dz) {
+          const auto it = cells_.find(Pack(x + dx, y + dy, z + dz));
+          if (it == cells_.end()) continue;
+          for (const auto& m : it->second) {
+            if ((m - q).squaredNorm() <= reach_ * reach_) return true;
+          }
+        }
+      }
+    }
+    return false;
+  }
+  const Eigen::Vector3d& origin() const { return origin_; }
+
+ private:
+  std::tuple<std::int64_t, std::int64_t, std::int64_t> Cell(const Eigen::Vector3d& p) const {
+    return {static_cast<std::int64_t>(std::floor(p.x() / reach_)), static_cast<std::int64_t>(std::floor(p.y() / reach_)),
+            static_cast<std::int64_t>(std::floor(p.z() / reach_))};
+  }
+  static std::uint64_t Pack(std::int64_t x, std::int64_t y, std::int64_t z) {
+    const auto u = [](std::int64_t v) { return static_cast<std::uint64_t>(v + (1 << 20)) & 0x1fffff; };
+    return (u(x) << 42) | (u(y) << 21) | u(z);
+  }
+  std::uint64_t Key(const Eigen::Vector3d& p) const {
+    const auto [x, y, z] = Cell(p);
+    return Pack(x, y, z);
+  }
+  double reach_;
+  Eigen::Vector3d origin_;
+  std::unordered_map<std::uint64_t, std::vector<Eigen::Vector3f>> cells_;
+};
+
+void Print(const std::string& what, const MaskEvalTotals& t) {
+  std::printf("%-24s ours %5d truth %5d matched %5d  mask IoU %.3f  box IoU %.3f  unmatched %.1f%%  "
+              "recall(>=200px) %.3f (%d/%d)\n",
+              what.c_str(), t.ours, t.truth, t.matched, t.mean_mask_iou(), t.mean_box_iou(),
+              100.0 * t.unmatched_fraction(), t.recall_large(), t.truth_large_found, t.truth_large);
+}
+
+}  // namespace
+
+int MakeLabelledMap(const fs::path& drive_path, const fs::path& out) {
+  const Drive drive = OpenDrive(drive_path);
+  PointCloud map;
+  std::unordered_set<std::uint64_t> taken;
+  const double voxel = 0.05;
+  for (const ScanFrame& scan : drive.scans) {
+    const PointCloud cloud = LoadScan(drive, scan);
+    const auto map_from_lidar = MapFromLidarAt(drive, scan.stamp_ns);
+    if (!cloud.has_label() || !map_from_lidar) continue;
+    for (std::size_t i = 0; i < cloud.size(); ++i) {
+      if (cloud.points[i].norm() > 50.0f || cloud.points[i].norm() < 3.0f) continue;
+      const double dt = cloud.has_time() ? cloud.time[i] : 0.0;
+      const auto pose = MapFromLidarAt(drive, scan.stamp_ns + static_cast<std::int64_t>(dt * 1e9));
+      const Eigen::Vector3d p = (pose ? *pose : *map_from_lidar) * (cloud.origin + cloud.points[i].cast<double>());
+      const auto q = [&](double v) { return static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(v / voxel)) + (1 << 20)) & 0x1fffff; };
+      if (!taken.insert((q(p.x()) << 42) | (q(p.y()) << 21) | q(p.z())).second) continue;
+      map.points.push_back(p.cast<float>());
+      map.label.push_back(cloud.label[i]);
+    }
+  }
+  WriteCloud(out, map);
+  std::printf("labelled map: %zu points from %zu scans -> %s\n", map.size(), drive.scans.size(), out.c_str());
+  return 0;
+}
+
+int main(int argc, char** argv) {
+  if (argc == 4 && std::string(argv[1]) == "--labelled-map") {
+    try {
+      return MakeLabelledMap(argv[2], argv[3]);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "bench_label_accuracy: %s\n", e.what());
+      return 1;
+    }
+  }
+  fs::path sim_dir, labels_dir, map_path, dump_dir;
+  MaskEvalOptions options;
+  double reach = 0.15;
+  std::int64_t seed = 1;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string key = argv[i], value = argv[i + 1];
+    if (key == "--sim") sim_dir = value;
+    if (key == "--labels") labels_dir = value;
+    if (key == "--map") map_path = value;
+    if (key == "--match") options.match_by_id = value == "id";
+    if (key == "--reach") reach = std::stod(value);
+    if (key == "--seed") seed = std::stoll(value);
+    if (key == "--dump") dump_dir = value;
+  }
+  if (sim_dir.empty() || labels_dir.empty()) {
+    std::fprintf(stderr, "usage: bench_label_accuracy --sim DIR --labels DIR [--map MAP] [--match id|iou]\n");
+    return 2;
+  }
+  try {
+    const LandmarkSet truth_landmarks = ReadLandmarksJson(sim_dir / "ground_truth" / "landmarks.json");
+    std::set<int> observed_ids;
+    for (const auto& l : truth_landmarks.landmarks) observed_ids.insert(l.id);
+
+    // Observability: the scene re-generated, the drive for camera poses, the map's voxels.
+    std::optional<sim::SimScene> scene;
+    std::optional<MapOccupancy> occupancy;
+    std::optional<Drive> drive;
+    Eigen::Isometry3d world_from_map = Eigen::Isometry3d::Identity();
+    if (!map_path.empty()) {
+      scene.emplace(sim::GenerateScene(sim::LoadSceneOptions(sim_dir / "ground_truth" / "scene.yaml"),
+                                       static_cast<std::uint64_t>(seed)));
+      scene->BuildIndex();
+      occupancy.emplace(ReadCloud(map_path), reach);
+      world_from_map = sim::MapFromWorld(scene->origin, *truth_landmarks.origin).inverse();
+      for (const auto& date : fs::directory_iterator(sim_dir)) {
+        if (!date.is_directory() || date.path().filename() == "ground_truth") continue;
+        for (const auto& d : fs::directory_iterator(date.path())) {
+          if (d.is_directory() && d.path().filename().string().ends_with("_sync")) drive.emplace(OpenDrive(d.path()));
+        }
+      }
+      if (!drive) throw std::runtime_error("no drive folder in " + sim_dir.string());
+    }
+
+    MaskEvalTotals all_total, observed_total;
+    std::vector<MatchedPair> observed_pairs;
+    for (const auto& entry : fs::directory_iterator(labels_dir / "coco")) {
+      if (entry.path().extension() != ".json") continue;
+      const std::string camera = entry.path().stem().string();
+      const CocoDataset coco = ReadCoco(entry.path());
+      std::map<std::int64_t, std::vector<EvalInstance>> by_image;
+      for (const auto& a : coco.annotations) {
+        const CocoImage* im = nullptr;
+        for (const auto& i : coco.images) {
+          if (i.id == a.image_id) im = &i;
+        }
+        const BinaryMask full = AnnotationMask(a, im->width, im->height);
+        EvalInstance e;
+        e.id = a.landmark_id;
+        e.box = full.Box();
+        e.mask = BinaryMask(e.box.w, e.box.h);
+        for (int y = 0; y < e.box.h; ++y) {
+          for (int x = 0; x < e.box.w; ++x) e.mask.set(x, y, full.at(e.box.x + x, e.box.y + y));
+        }
+        by_image[a.image_id].push_back(std::move(e));
+      }
+      const CameraStream* stream = drive ? drive->FindCamera(camera) : nullptr;
+      MaskEvalTotals cam_all, cam_observed;
+      for (const auto& im : coco.images) {
+        int w = 0, h = 0;
+        const auto truth = ReadInstanceImage(
+            sim_dir / "ground_truth" / "instances" / camera / fmt::format("{:010d}.png", im.frame), w, h);
+        const auto& ours = by_image[im.id];
+        cam_all.Add(EvaluateInstances(ours, truth, w, h, observed_ids, {}, options));
+        if (!scene || !stream) continue;
+        const ImageFrame* frame = nullptr;
+        for (const auto& f : stream->frames) {
+          if (f.index == im.frame) frame = &f;
+        }
+        const auto cam_from_map = CamFromMapAt(*drive, *stream, *frame);
+        const Eigen::Isometry3d map_from_cam = cam_from_map->inverse();
+        const Eigen::Matrix3d K_inv = stream->model.K.inverse();
+        std::vector<std::uint8_t> ignore(truth.size(), 0);
+        for (int y = 0; y < h; ++y) {
+          for (int x = 0; x < w; ++x) {
+            const std::size_t p = static_cast<std::size_t>(y) * w + x;
+            if (truth[p] == 0) continue;
+            const Eigen::Vector3d d_map = (map_from_cam.linear() * (K_inv * Eigen::Vector3d(x, y, 1))).normalized();
+            sim::Ray ray;
+            ray.origin = world_from_map * map_from_cam.translation();
+            ray.direction = world_from_map.linear() * d_map;
+            const sim::RayHit hit = scene->Cast(ray, 0.05, 500.0);
+            if (!hit.hit()) {
+              ignore[p] = 1;
+              continue;
+            }
+            const Eigen::Vector3d hit_map = map_from_cam.translation() + hit.t * d_map;
+            if (!occupancy->Near(hit_map - occupancy->origin())) ignore[p] = 1;
+          }
+        }
+        cam_observed.Add(EvaluateInstances(ours, truth, w, h, observed_ids, ignore, options, &observed_pairs));
+        if (!dump_dir.empty()) {
+          // Diagnostic: observed truth green, ignored truth grey, ours red (yellow = both).
+          cv::Mat img(h, w, CV_8UC3, cv::Scalar(0, 0, 0));
+          for (int y = 0; y < h; ++y) {
+            for (int x = 0; x < w; ++x) {
+              const std::size_t p = static_cast<std::size_t>(y) * w + x;
+              if (truth[p] && observed_ids.count(truth[p])) {
+                img.at<cv::Vec3b>(y, x) = ignore[p] ? cv::Vec3b(90, 90, 90) : cv::Vec3b(0, 200, 0);
+              }
+            }
+          }
+          for (const auto& e : ours) {
+            for (int y = 0; y < e.box.h; ++y) {
+              for (int x = 0; x < e.box.w; ++x) {
+                if (e.mask.at(x, y)) img.at<cv::Vec3b>(e.box.y + y, e.box.x + x)[2] = 255;
+              }
+            }
+          }
+          fs::create_directories(dump_dir);
+          cv::imwrite((dump_dir / fmt::format("{}_{:010d}.png", camera, im.frame)).string(), img);
+        }
+      }
+      Print(camera + " all", cam_all);
+      if (scene) Print(camera + " observed", cam_observed);
+      all_total.Add(cam_all);
+      observed_total.Add(cam_observed);
+    }
+    Print("total all", all_total);
+    if (scene) {
+      Print("total observed", observed_total);
+      // Mean IoU by the size of the observed true mask.
+      const std::vector<int> edges = {0, 50, 100, 200, 400, 800, 1600, 3200, 1 << 30};
+      for (std::size_t b = 0; b + 1 < edges.size(); ++b) {
+        double mask = 0, box = 0;
+        int n = 0;
+        for (const auto& p : observed_pairs) {
+          if (p.truth_pixels < edges[b] || p.truth_pixels >= edges[b + 1]) continue;
+          mask += p.mask_iou;
+          box += p.box_iou;
+          ++n;
+        }
+        if (n) std::printf("  observed truth %5d..%-5d px: %4d pairs, mask IoU %.3f, box IoU %.3f\n", edges[b],
+                           edges[b + 1] - 1, n, mask / n, box / n);
+      }
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_label_accuracy: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
