@@ -22,6 +22,10 @@ if(LANDMARKER_SANITIZE)
   add_compile_options(-fsanitize=${LANDMARKER_SANITIZE} -fno-omit-frame-pointer)
   add_link_options(-fsanitize=${LANDMARKER_SANITIZE})
 endif()
+# Fuzzing: coverage instrumentation in every library; tests/fuzz links libFuzzer's main.
+if(LANDMARKER_BUILD_FUZZERS)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -85,7 +89,7 @@ landmarker_module(export       DEPS core)
 landmarker_module(projection   DEPS core io dataset export)
 landmarker_module(sim          DEPS core config io geo dataset export)
 landmarker_module(batch        DEPS core config export)
-landmarker_module(pipeline     DEPS core io geo dataset mapping segmentation features classify
+landmarker_module(pipeline     DEPS core config io geo dataset mapping segmentation features classify
                                projection export)
 
 add_library(landmarker_lib INTERFACE)

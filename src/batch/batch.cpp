@@ -47,13 +47,15 @@ fs::path PartialFolder(const fs::path& output, const std::string& name) {
   return output / fmt::format(".{}.partial-{}-{}", name, HostName(), getpid());
 }
 
-// Removes partial folders of this shard's drives left by a killed earlier run. Another shard
+// Removes partial folders of this shard's drives left by a killed earlier run, and the staging
+// folders ("." + partial name + ".staging-PID") a killed `run` left beside them. Another shard
 // never owns these names (each drive belongs to one shard), so this is safe on a shared disk.
 void RemoveStalePartials(const fs::path& output, const std::string& name) {
   std::error_code ec;
   const std::string prefix = "." + name + ".partial-";
   for (const auto& e : fs::directory_iterator(output, ec)) {
-    if (e.path().filename().string().rfind(prefix, 0) == 0) fs::remove_all(e.path(), ec);
+    const std::string file = e.path().filename().string();
+    if (file.rfind(prefix, 0) == 0 || file.rfind("." + prefix, 0) == 0) fs::remove_all(e.path(), ec);
   }
 }
 
@@ -269,7 +271,7 @@ BatchResult RunBatch(const std::vector<DriveEntry>& manifest, const BatchOptions
       o.error = WIFSIGNALED(status) ? fmt::format("killed by signal {}; {}", WTERMSIG(status), LastLines(r.log, 2))
                                     : fmt::format("exit code {}: {}", WEXITSTATUS(status), LastLines(r.log, 2));
     }
-    if (o.status != DriveStatus::kDone) fs::remove_all(r.partial, ec);
+    if (o.status != DriveStatus::kDone) RemoveStalePartials(options.output, manifest[r.entry].name);
     reporter.Finished(o);
     outcomes[r.entry] = o;
   }
@@ -288,7 +290,7 @@ BatchResult RunBatch(const std::vector<DriveEntry>& manifest, const BatchOptions
         }
         std::this_thread::sleep_for(std::chrono::milliseconds(50));
       }
-      fs::remove_all(r.partial, ec);
+      RemoveStalePartials(options.output, manifest[r.entry].name);  // also a killed run's staging
       outcomes[r.entry] = {manifest[r.entry].name, DriveStatus::kCancelled, "interrupted", 0, 0};
     }
     for (std::size_t k = next; k < queue.size(); ++k) {

@@ -7,6 +7,7 @@
 #include "landmarker/io/cloud_io.h"
 #include "landmarker/pipeline/detect.h"
 #include "landmarker/pipeline/detect_outputs.h"
+#include "landmarker/pipeline/run.h"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -20,19 +21,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-DetectionOptions OptionsFromConfig(const Config& config) {
-  DetectionOptions options;
-  options.segmentation.outliers = config.outliers;
-  options.segmentation.don = config.don;
-  options.segmentation.clustering = config.clustering;
-  options.segmentation.columns = config.columns;
-  options.segmentation.stitching = config.stitching;
-  options.segmentation.geometry = config.geometry;
-  options.rules = config.rules;
-  options.detect = config.detect;
-  return options;
-}
-
 int RunDetect(Invocation& invocation) {
   const fs::path map_path = invocation.Require("--map");
   const fs::path out_dir = invocation.Require("--output");
@@ -44,7 +32,7 @@ int RunDetect(Invocation& invocation) {
     config.detect.method = *method;
   }
   if (auto model = invocation.Get("--model")) config.detect.model = *model;
-  DetectionOptions options = OptionsFromConfig(config);
+  DetectionOptions options = DetectionOptionsFromConfig(config);
   if (const auto problems = options.Check(); !problems.empty()) {
     throw ConfigError(fmt::format("invalid configuration: {}", fmt::join(problems, "; ")));
   }
@@ -76,7 +64,9 @@ int RunDetect(Invocation& invocation) {
   const DetectionResult result =
       DetectLandmarks(read.cloud, options, model ? &*model : nullptr);
   if (result.segmentation.clusters.empty()) LogWarn("no clusters found: the outputs are empty");
-  fs::create_directories(out_dir);
+  if (std::error_code ec; !fs::create_directories(out_dir, ec) && ec) {
+    throw IoError(out_dir.string(), "cannot create folder: " + ec.message());
+  }
   WriteDetectionOutputs(out_dir, read.cloud, result, origin);
   WriteEffectiveConfig(config, out_dir);
 

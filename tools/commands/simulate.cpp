@@ -4,7 +4,7 @@
 #include "landmarker/core/error.h"
 #include "landmarker/core/log.h"
 #include "landmarker/sim/simulate.h"
-#include "landmarker/sim/staged_directory.h"
+#include "landmarker/core/staged_directory.h"
 
 #include <fmt/format.h>
 
@@ -35,7 +35,7 @@ int RunSimulate(Invocation& invocation) {
     return 0;
   }
 
-  sim::StagedDirectory output(invocation.Require("--output"), invocation.Has("--overwrite"));
+  StagedDirectory output(invocation.Require("--output"), invocation.Has("--overwrite"));
   WriteEffectiveConfig(config, output.path());
   const sim::SimSummary summary = sim::SimulateDrive(options, scene, output.path());
   output.Commit();

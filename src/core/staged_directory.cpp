@@ -1,11 +1,11 @@
-#include "landmarker/sim/staged_directory.h"
+#include "landmarker/core/staged_directory.h"
 
 #include "landmarker/core/error.h"
 
 #include <fmt/format.h>
 #include <unistd.h>
 
-namespace landmarker::sim {
+namespace landmarker {
 namespace fs = std::filesystem;
 
 StagedDirectory::StagedDirectory(fs::path target, bool overwrite)
@@ -55,4 +55,4 @@ void StagedDirectory::Commit() {
   if (!old.empty()) fs::remove_all(old, ec);
 }
 
-}  // namespace landmarker::sim
+}  // namespace landmarker

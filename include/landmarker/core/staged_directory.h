@@ -4,7 +4,7 @@
 
 #include <filesystem>
 
-namespace landmarker::sim {
+namespace landmarker {
 
 class StagedDirectory {
  public:
@@ -26,4 +26,4 @@ class StagedDirectory {
   bool committed_ = false;
 };
 
-}  // namespace landmarker::sim
+}  // namespace landmarker
