@@ -7,8 +7,9 @@ PACKAGES=(
   libpcl-dev libopencv-dev libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libgeographiclib-dev
   libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-numpy
+  parallel  # GNU parallel: the README's scaling-out one-liner, tested in tests/pipeline
 )
-if [[ "${LANDMARKER_FUZZ:-0}" == "1" ]]; then PACKAGES+=(clang libclang-rt-14-dev); fi
+if [[ "${LANDMARKER_FUZZ:-0}" == "1" ]]; then PACKAGES+=(clang libclang-rt-14-dev libomp-14-dev); fi
 
 missing=()
 for p in "${PACKAGES[@]}"; do

@@ -18,6 +18,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <sstream>
 #include <thread>
 
 namespace landmarker {
@@ -234,6 +235,43 @@ TEST(BatchEndToEnd, KubernetesIndexedJobCommandAsWritten) {
   }
   EXPECT_EQ(failed_pods, 1);  // the pod that got the broken drive
   for (const char* name : {"a", "b", "c"}) EXPECT_TRUE(fs::exists(s.dir / "out" / name / "DONE")) << name;
+}
+
+// The GNU parallel line of the README, run as written from a folder holding drives.yaml, with
+// the built landmarker first on PATH.
+TEST(BatchEndToEnd, ReadmeGnuParallelOneLinerAsWritten) {
+  if (std::system("command -v parallel > /dev/null 2>&1") != 0) {
+    GTEST_SKIP() << "GNU parallel is not installed (tools/setup.sh installs it)";
+  }
+  std::string line;
+  {
+    std::istringstream readme(ReadFileToString(test::SourceDir() / "README.md"));
+    for (std::string l; std::getline(readme, l);) {
+      const auto start = l.find_first_not_of(' ');
+      if (start != std::string::npos && l.compare(start, 9, "parallel ") == 0) line = l.substr(start);
+    }
+  }
+  ASSERT_FALSE(line.empty()) << "no 'parallel ...' line in README.md";
+  ASSERT_NE(line.find("--manifest drives.yaml"), std::string::npos) << line;
+  const BatchSetup s = MakeSetup();
+  // The drives are made quick with the test config, given right after "batch".
+  const auto batch = line.find(" batch ");
+  ASSERT_NE(batch, std::string::npos) << line;
+  line.insert(batch + 7, "--config " + s.config.string() + " ");
+  fs::rename(s.manifest, s.dir / "drives.yaml");
+  fs::create_directories(s.dir / "bin");
+  fs::create_symlink(LANDMARKER_CLI, s.dir / "bin" / "landmarker");
+  const std::string command = "cd " + s.dir.string() + " && PATH=" + (s.dir / "bin").string() +
+                              ":$PATH " + line + " > parallel.log 2>&1";
+  const int status = std::system(command.c_str());
+  // parallel's exit code is the number of failed jobs: the shard with the broken drive.
+  EXPECT_EQ(WIFEXITED(status) ? WEXITSTATUS(status) : -1, 1) << ReadFileToString(s.dir / "parallel.log");
+  for (const char* name : {"a", "b", "c"}) EXPECT_TRUE(fs::exists(s.dir / "out" / name / "DONE")) << name;
+  int summaries = 0;
+  for (const auto& e : fs::directory_iterator(s.dir / "out")) {
+    summaries += e.path().filename().string().rfind("batch_summary.shard", 0) == 0;
+  }
+  EXPECT_EQ(summaries, 4);
 }
 
 }  // namespace
