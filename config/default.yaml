@@ -363,7 +363,7 @@ projection:
   # hull method: concave (closing by a disc, holes filled) or convex (one of: concave, convex)
   hull_shape: "concave"
   # side of the square each projected point covers in a mask, in footprints [-]
-  point_extent: 1.0
+  point_extent: 0.5
   # concave hull disc diameter in projected point spacings [-]
   concave_edge_factor: 4.0
   # points method closing kernel in projected point spacings [-]

@@ -3,13 +3,18 @@
 // mask (cocoapi maskApi.c rleFrPoly): the outline is upsampled 5x and walked densely, every point
 // where it crosses a pixel column's centre line becomes a run boundary, and runs alternate over the
 // column-major order. Used to check that our polygons decode to exactly our masks in the tools
-// people use (Detectron2, MMDetection and CVAT all rasterise through pycocotools).
+// people use (Detectron2, MMDetection and CVAT all rasterise through pycocotools). Also the
+// decoder of compressed RLE strings (maskApi.c rleFrString), written from its description, not
+// from our encoder.
 
 #include "landmarker/export/mask.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
+#include <optional>
+#include <string>
 #include <vector>
 
 namespace landmarker::test {
@@ -83,6 +88,46 @@ inline BinaryMask PycocoRasterizeAll(const std::vector<std::vector<double>>& pol
     for (std::size_t i = 0; i < out.pixels.size(); ++i) out.pixels[i] |= m.pixels[i];
   }
   return out;
+}
+
+/// pycocotools' decoding of a compressed RLE string into an h x w mask: 5-bit groups (char - 48)
+/// with a continuation bit 0x20 and the sign in 0x10 of the last group; from the third count on,
+/// each value is a difference to the count two before. Runs alternate 0/1 from 0 over the
+/// column-major pixel order. Empty when the string is malformed or the runs do not cover h * w.
+inline std::optional<BinaryMask> PycocoDecodeRle(const std::string& s, int h, int w) {
+  std::vector<std::int64_t> counts;
+  std::size_t p = 0;
+  while (p < s.size()) {
+    std::int64_t x = 0;
+    int k = 0;
+    bool more = true;
+    while (more) {
+      if (p >= s.size() || k >= 12) return std::nullopt;
+      const int c = static_cast<int>(static_cast<unsigned char>(s[p])) - 48;
+      if (c < 0 || c > 63) return std::nullopt;
+      x |= static_cast<std::int64_t>(c & 0x1f) << (5 * k);
+      more = (c & 0x20) != 0;
+      ++p;
+      ++k;
+      if (!more && (c & 0x10)) x |= -(std::int64_t{1} << (5 * k));
+    }
+    if (counts.size() > 2) x += counts[counts.size() - 2];
+    counts.push_back(x);
+  }
+  const std::int64_t n = static_cast<std::int64_t>(h) * w;
+  BinaryMask mask(w, h);
+  std::int64_t at = 0;
+  for (std::size_t i = 0; i < counts.size(); ++i) {
+    if (counts[i] < 0 || at + counts[i] > n) return std::nullopt;
+    if (i % 2 == 1) {
+      for (std::int64_t q = at; q < at + counts[i]; ++q) {
+        mask.set(static_cast<int>(q / h), static_cast<int>(q % h));
+      }
+    }
+    at += counts[i];
+  }
+  if (at != n) return std::nullopt;
+  return mask;
 }
 
 }  // namespace landmarker::test

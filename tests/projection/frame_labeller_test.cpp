@@ -99,6 +99,9 @@ double BoxIouWithTruth(const Labelled& l, int id) {
 
 ProjectionOptions Method(const std::string& method, const std::string& shape = "concave") {
   ProjectionOptions o;
+  // The mini world is scanned without range noise on a regular grid, so each point stands for
+  // exactly one footprint (the default 0.5 allows for the noise of real and simulated maps).
+  o.point_extent = 1.0;
   o.mask_method = method;
   o.hull_shape = shape;
   return o;
@@ -202,46 +205,3 @@ TEST(LabelFrame, NothingBehindTheCamera) {
 
 }  // namespace
 }  // namespace landmarker
-#include <opencv2/imgcodecs.hpp>
-namespace landmarker {
-TEST(Debug, Dump) {
-  const World w = MakeWorld({{{13.0, -4.5, 0.0}, {15.0, -2.0, 2.6}}});
-  for (const char* method : {"hull", "points"}) {
-    const Labelled l = Label(w, Method(method));
-    cv::Mat img(l.camera.height, l.camera.width, CV_8UC3, cv::Scalar(0, 0, 0));
-    for (int y = 0; y < l.camera.height; ++y)
-      for (int x = 0; x < l.camera.width; ++x) {
-        const int t = l.truth[y * l.camera.width + x];
-        const float d = l.labels.depth.at(x, y);
-        img.at<cv::Vec3b>(y, x) = cv::Vec3b(std::isfinite(d) ? std::min(255.f, d * 5) : 0, t == kTree ? 255 : 0, 0);
-      }
-    for (const auto& inst : l.labels.instances) {
-      const BinaryMask m = inst.FullMask(l.camera.width, l.camera.height);
-      for (int y = 0; y < l.camera.height; ++y)
-        for (int x = 0; x < l.camera.width; ++x)
-          if (m.at(x, y)) img.at<cv::Vec3b>(y, x)[2] = 255;
-    }
-    cv::imwrite(std::string("/tmp/proj_debug_") + method + ".png", img);
-    const InstanceMask* t = Find(l.labels, kTree);
-    const BinaryMask full = t->FullMask(l.camera.width, l.camera.height);
-    for (int y = 100; y < 140; y += 2) {
-      printf("y %d:", y);
-      for (int x = 705; x < 745; x += 4) printf(" %c%c%5.1f", l.truth[y * l.camera.width + x] == kTree ? 'T' : '.', full.at(x, y) ? 'M' : '.', l.labels.depth.at(x, y));
-      printf("\n");
-    }
-  }
-}
-}
-namespace landmarker {
-TEST(Debug, Ious) {
-  for (int scene = 0; scene < 2; ++scene) {
-    const World w = scene == 0 ? MakeWorld() : MakeWorld({{{13.0, -4.5, 0.0}, {15.0, -2.0, 2.6}}, {{8, 0.5, 0}, {9, 2.5, 1.2}}});
-    for (auto [m, sh] : {std::pair{"hull", "concave"}, {"hull", "convex"}, {"points", "concave"}}) {
-      const Labelled l = Label(w, Method(m, sh));
-      printf("scene %d %s/%s:", scene, m, sh);
-      for (int id : {1, 2, 3}) printf(" %d: iou %.3f box %.3f", id, IouWithTruth(l, id), BoxIouWithTruth(l, id));
-      printf("  depth %.1f lm %.1f overlap %.1f ms\n", l.labels.timings.depth_ms, l.labels.timings.landmarks_ms, l.labels.timings.overlap_ms);
-    }
-  }
-}
-}

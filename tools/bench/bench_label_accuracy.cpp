@@ -28,6 +28,7 @@
 #include <fmt/format.h>
 #include <opencv2/imgcodecs.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -130,6 +131,7 @@ int main(int argc, char** argv) {
   MaskEvalOptions options;
   double reach = 0.15;
   std::int64_t seed = 1;
+  int worst = 0;  // print this many matched pairs with the lowest observed mask IoU
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string key = argv[i], value = argv[i + 1];
     if (key == "--sim") sim_dir = value;
@@ -139,6 +141,7 @@ int main(int argc, char** argv) {
     if (key == "--reach") reach = std::stod(value);
     if (key == "--seed") seed = std::stoll(value);
     if (key == "--dump") dump_dir = value;
+    if (key == "--worst") worst = std::stoi(value);
   }
   if (sim_dir.empty() || labels_dir.empty()) {
     std::fprintf(stderr, "usage: bench_label_accuracy --sim DIR --labels DIR [--map MAP] [--match id|iou]\n");
@@ -171,6 +174,7 @@ int main(int argc, char** argv) {
 
     MaskEvalTotals all_total, observed_total;
     std::vector<MatchedPair> observed_pairs;
+    std::vector<std::string> pair_where;  // "camera frame" of each observed pair
     for (const auto& entry : fs::directory_iterator(labels_dir / "coco")) {
       if (entry.path().extension() != ".json") continue;
       const std::string camera = entry.path().stem().string();
@@ -226,6 +230,7 @@ int main(int argc, char** argv) {
           }
         }
         cam_observed.Add(EvaluateInstances(ours, truth, w, h, observed_ids, ignore, options, &observed_pairs));
+        pair_where.resize(observed_pairs.size(), fmt::format("{} {}", camera, im.frame));
         if (!dump_dir.empty()) {
           // Diagnostic: observed truth green, ignored truth grey, ours red (yellow = both).
           cv::Mat img(h, w, CV_8UC3, cv::Scalar(0, 0, 0));
@@ -269,6 +274,15 @@ int main(int argc, char** argv) {
         }
         if (n) std::printf("  observed truth %5d..%-5d px: %4d pairs, mask IoU %.3f, box IoU %.3f\n", edges[b],
                            edges[b + 1] - 1, n, mask / n, box / n);
+      }
+      std::vector<std::size_t> order(observed_pairs.size());
+      for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+      std::stable_sort(order.begin(), order.end(),
+                       [&](std::size_t a, std::size_t b) { return observed_pairs[a].mask_iou < observed_pairs[b].mask_iou; });
+      for (int k = 0; k < worst && k < static_cast<int>(order.size()); ++k) {
+        const MatchedPair& p = observed_pairs[order[k]];
+        std::printf("  worst: %s landmark %d: truth %d px, ours %d px, mask IoU %.3f, box IoU %.3f\n",
+                    pair_where[order[k]].c_str(), p.id, p.truth_pixels, p.our_pixels, p.mask_iou, p.box_iou);
       }
     }
   } catch (const std::exception& e) {

@@ -80,22 +80,29 @@ int RunLabel(Invocation& invocation) {
   auto start = Clock::now();
   const LandmarkSet landmarks = ReadLandmarksJson(landmarks_path);
   if (landmarks.landmarks.empty()) LogWarn("{}: no landmarks: the outputs will have no annotations", landmarks_path.string());
-  Drive drive = OpenDrive(input, config.dataset, config.poses);
-  drive.lidar.read.shift_threshold = config.io.shift_threshold;
-  LogInfo("{}", DescribeDrive(drive));
   fs::path map_path;
   if (auto v = invocation.Get("--map")) {
     map_path = *v;
   } else if (fs::exists(landmarks_path.parent_path() / "map.pcd")) {
     map_path = landmarks_path.parent_path() / "map.pcd";
   }
+  std::optional<GeoPoint> map_origin;
+  if (!map_path.empty()) map_origin = ReadMapOrigin(map_path);
+  // A georeferenced drive's map frame is the ENU plane at its first usable fix, which moves with
+  // --frames: put the camera poses in the frame of the map (or of the landmarks when the map is
+  // built here), unless poses.origin fixes it.
+  const std::optional<GeoPoint> frame_origin = map_path.empty() ? landmarks.origin : map_origin;
+  if (frame_origin && config.poses.origin.empty()) {
+    config.poses.origin = {frame_origin->latitude, frame_origin->longitude, frame_origin->altitude};
+  }
+  Drive drive = OpenDrive(input, config.dataset, config.poses);
+  drive.lidar.read.shift_threshold = config.io.shift_threshold;
+  LogInfo("{}", DescribeDrive(drive));
   PointCloud map;
   std::string map_name;
-  std::optional<GeoPoint> map_origin;
   if (!map_path.empty()) {
     map = ReadCloud(map_path, config.io);
     if (map.empty()) throw InputError(map_path.string(), "the map has no (valid) points");
-    map_origin = ReadMapOrigin(map_path);
     map_name = fs::exists(MapJsonOf(map_path)) ? MapJsonOf(map_path).string() : map_path.string();
     LogInfo("map {}: {} points", map_path.string(), map.size());
   } else {
@@ -125,7 +132,9 @@ int RunLabel(Invocation& invocation) {
           index.size(), index.cells.size(), index.median_footprint, scene.landmarks.size(), scene.source);
 
   const LabelJob job = MakeLabelJob(drive, config.labels.cameras);
-  fs::create_directories(output);
+  if (std::error_code ec; !fs::create_directories(output, ec) && ec) {
+    throw IoError(output.string(), "cannot create folder: " + ec.message());
+  }
   LabelRunSummary summary = LabelDrive(job, index, scene, output, config.projection, config.labels);
   summary.seconds.insert(summary.seconds.begin(), seconds.begin(), seconds.end());
   WriteRunSummary(output, summary);

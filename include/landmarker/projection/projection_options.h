@@ -53,8 +53,10 @@ struct ProjectionOptions {
   /// concave_edge_factor * point spacing, holes filled) or "convex".
   std::string hull_shape = "concave";
   /// In a mask each projected point covers a square of this many footprints (a LiDAR point
-  /// stands for the surface around it, so the outermost points lie inside the true outline) [-].
-  double point_extent = 1.0;
+  /// stands for the surface around it, so the outermost points lie inside the true outline;
+  /// range noise pushes some outside it, so half a footprint fits best: on the simulated drive
+  /// 0.5 gave mask IoU 0.78 against 0.75 for 1.0 and 0.71 for 1.5) [-].
+  double point_extent = 0.5;
   /// Concave hull: disc diameter in units of the landmark's projected point spacing [-].
   double concave_edge_factor = 4.0;
   /// Points method: closing kernel in units of the projected point spacing [-].

@@ -1,0 +1,118 @@
+// `landmarker label` on bad input (the cases the bad-input matrix in tests/cli_matrix does not
+// cover): an image without a pose is skipped and listed, the rest is labelled; landmarks from
+// another map frame stop the run with a message naming both files and no output folder.
+#include "sim_cache.h"
+#include "test_support.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <unistd.h>
+
+#include <fstream>
+#include <map>
+
+namespace landmarker {
+namespace {
+
+namespace fs = std::filesystem;
+
+test::SimDrive Sim() { return test::CachedSimDrive(3, test::FastSimSettings()); }
+
+class LabelCli : public ::testing::Test {
+ protected:
+  // The map of the intact drive, built once per process (not below ScratchDir(): each call of
+  // it empties the calling test's folder).
+  static fs::path Map() {
+    static const fs::path map = [] {
+      const fs::path m = test::ScratchDir().parent_path() /
+                         ("label_cli_map-" + std::to_string(getpid())) / "map.pcd";
+      const auto r = test::RunCli({"build-map", "--input", Sim().drive.string(), "--output",
+                                   m.string(), "--quiet", "--progress", "none"});
+      EXPECT_EQ(r.exit_code, 0) << r.err;
+      return m;
+    }();
+    return map;
+  }
+  test::CliResult Label(const fs::path& drive, const fs::path& landmarks, const fs::path& out,
+                        const std::vector<std::string>& extra = {}) {
+    std::vector<std::string> args = {"label", "--input", drive.string(), "--landmarks",
+                                     landmarks.string(), "--map", map_.string(), "--output",
+                                     out.string(), "--no-overlays", "--progress", "none"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return test::RunCli(args);
+  }
+  void SetUp() override {
+    ASSERT_FALSE(Sim().drive.empty());
+    map_ = Map();
+    dir_ = test::ScratchDir();
+  }
+  fs::path map_, dir_;
+};
+
+TEST_F(LabelCli, ImageWithoutPoseIsSkippedAndListed) {
+  // A copy of the drive whose frame 1 has no OXTS record: both cameras' frame 1 have no pose.
+  const fs::path date = Sim().drive.parent_path();
+  fs::copy(date, dir_ / date.filename(), fs::copy_options::recursive);
+  const fs::path drive = dir_ / date.filename() / Sim().drive.filename();
+  ASSERT_TRUE(fs::remove(drive / "oxts" / "data" / "0000000001.txt"));
+  const fs::path out = dir_ / "labels";
+  const auto r = Label(drive, Sim().ground_truth / "landmarks.json", out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("image_02 frame 1"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("no OXTS file"), std::string::npos) << r.err;
+  const auto summary = nlohmann::json::parse(std::ifstream(out / "run_summary.json"));
+  EXPECT_EQ(summary["frames_processed"], 4);
+  int listed = 0;
+  for (const auto& s : summary["skipped"]) listed += s.dump().find("no OXTS file") != std::string::npos;
+  EXPECT_EQ(listed, 2) << summary["skipped"].dump();
+  const auto coco = nlohmann::json::parse(std::ifstream(out / "coco" / "image_02.json"));
+  ASSERT_EQ(coco["images"].size(), 2u);
+  for (const auto& im : coco["images"]) EXPECT_NE(im["frame"], 1);
+}
+
+// (frame, landmark id) -> bbox and area of every annotation of one camera.
+std::map<std::pair<int, int>, std::string> Annotations(const fs::path& coco_file) {
+  const auto coco = nlohmann::json::parse(std::ifstream(coco_file));
+  std::map<std::int64_t, int> frame_of;
+  for (const auto& im : coco["images"]) frame_of[im["id"].get<std::int64_t>()] = im["frame"].get<int>();
+  std::map<std::pair<int, int>, std::string> out;
+  for (const auto& a : coco["annotations"]) {
+    out[{frame_of[a["image_id"].get<std::int64_t>()], a["landmark_id"].get<int>()}] =
+        a["bbox"].dump() + " " + a["area"].dump();
+  }
+  return out;
+}
+
+TEST_F(LabelCli, FrameSelectionKeepsTheMapFrame) {
+  // The drive's own ENU frame starts at its first selected fix; labelling frames 1-2 must still
+  // place the landmarks where labelling all frames does (the poses follow the map's origin).
+  const fs::path landmarks = Sim().ground_truth / "landmarks.json";
+  const auto all = Label(Sim().drive, landmarks, dir_ / "all");
+  ASSERT_EQ(all.exit_code, 0) << all.err;
+  const auto some = Label(Sim().drive, landmarks, dir_ / "some", {"--frames", "1:2"});
+  ASSERT_EQ(some.exit_code, 0) << some.err;
+  auto expected = Annotations(dir_ / "all" / "coco" / "image_02.json");
+  std::erase_if(expected, [](const auto& kv) { return kv.first.first == 0; });
+  ASSERT_FALSE(expected.empty());
+  EXPECT_EQ(Annotations(dir_ / "some" / "coco" / "image_02.json"), expected);
+}
+
+TEST_F(LabelCli, LandmarksFromAnotherMapFrameAreRefused) {
+  // The same landmarks, but georeferenced 100 m further north: their map frame is another one.
+  auto landmarks = nlohmann::json::parse(std::ifstream(Sim().ground_truth / "landmarks.json"));
+  ASSERT_TRUE(landmarks.contains("origin"));
+  landmarks["origin"]["latitude"] = landmarks["origin"]["latitude"].get<double>() + 0.0009;
+  const fs::path moved = dir_ / "landmarks.json";
+  std::ofstream(moved) << landmarks.dump();
+  const fs::path out = dir_ / "labels";
+  const auto r = Label(Sim().drive, moved, out);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find(moved.string()), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("another map frame"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("m apart"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+}  // namespace
+}  // namespace landmarker
