@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Reproduces the shipped classifier config/models/default.yml.gz and its report
 # config/models/default_report.txt from: four simulated drives (seeds 2-5, 100 frames, HDL-64E
-# density, every 4th scan), the DALES objects and the SemanticKITTI seq 07 scans of the real
-# data folder (each used only when present). Deterministic: the same inputs give the same model.
+# density; every 4th scan and the accumulated map of each drive, since detect runs on maps), the
+# DALES objects and the SemanticKITTI seq 07 scans of the real data folder (each used only when
+# present). Deterministic: the same inputs give the same model.
 # usage: tools/train_default_model.sh [BUILD_DIR]   (real data: $LANDMARKER_DATA or ../shared/data)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -19,7 +20,11 @@ for seed in 2 3 4 5; do
     "$LM" simulate --output "$drive" --seed "$seed" --frames 100 --quiet --progress none \
       --set sim.cameras.enabled=false --set sim.lidar.azimuth_steps=2083
   fi
-  samples+=(--samples "sim:$drive@4")
+  if [[ ! -f "$drive/map.pcd" ]]; then
+    "$LM" build-map --input "$(ls -d "$drive"/*/*_sync | head -1)" --output "$drive/map.pcd" \
+      --quiet --progress none > /dev/null
+  fi
+  samples+=(--samples "sim:$drive@4" --samples "map:$drive/map.pcd")
 done
 if [[ -d "$DATA/dales_objects" ]]; then
   samples+=(--samples "dales:$DATA/dales_objects")

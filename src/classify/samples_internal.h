@@ -15,6 +15,9 @@ std::vector<LabelledObject> LoadScanSamples(const std::filesystem::path& dir,
                                             const ScanClusterSource& scan_source,
                                             bool label_instances);
 std::vector<LabelledObject> LoadClusterCsvSamples(const std::filesystem::path& csv);
+std::vector<LabelledObject> LoadMapSamples(const std::filesystem::path& map_file,
+                                           const SampleOptions& options,
+                                           const ScanClusterSource& source);
 
 /// Regular files directly in `dir` whose extension a cloud reader handles, sorted by name.
 std::vector<std::filesystem::path> CloudFilesIn(const std::filesystem::path& dir);

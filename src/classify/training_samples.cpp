@@ -28,14 +28,14 @@ SampleSpec ParseSampleSpec(const std::string& text) {
   static const std::map<std::string, std::string> kinds = {
       {"scans", "scans"},   {"semantickitti", "scans"}, {"sim", "scans"},
       {"instances", "instances"}, {"dales", "dales"},  {"objects", "objects"},
-      {"clusters", "clusters"}};
+      {"clusters", "clusters"}, {"map", "map"}};
   const auto colon = text.find(':');
   const std::string kind = colon == std::string::npos ? "" : text.substr(0, colon);
   const auto it = kinds.find(kind);
   if (it == kinds.end() || colon + 1 >= text.size()) {
     throw UsageError(fmt::format(
         "--samples '{}': expected KIND:PATH with KIND one of scans (alias semantickitti, sim), "
-        "instances, dales, objects, clusters",
+        "instances, dales, objects, clusters, map",
         text));
   }
   SampleSpec spec{it->second, text.substr(colon + 1), text, 0};
@@ -67,6 +67,8 @@ std::vector<LabelledObject> LoadSamples(const SampleSpec& spec, const SampleOpti
     SampleOptions scan_options = options;
     if (spec.scan_step > 0) scan_options.scan_step = spec.scan_step;
     objects = LoadScanSamples(spec.path, scan_options, scan_source, spec.kind == "instances");
+  } else if (spec.kind == "map") {
+    objects = LoadMapSamples(spec.path, options, scan_source);
   } else if (spec.kind == "clusters") {
     objects = LoadClusterCsvSamples(fs::is_directory(spec.path, ec) ? spec.path / "clusters.csv"
                                                                     : spec.path);

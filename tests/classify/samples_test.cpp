@@ -5,6 +5,8 @@
 #include "landmarker/io/cloud_io.h"
 
 #include "../features/synthetic_shapes.h"
+#include "../segmentation/scenes.h"
+#include "landmarker/io/landmarks_json.h"
 #include "test_support.h"
 
 #include <gmock/gmock.h>
@@ -200,6 +202,55 @@ TEST(Samples, LabelledScansGiveFrontEndClustersWithMajorityLabels) {
 
   const auto instances = LoadSamples(ParseSampleSpec("instances:" + dir.string()), {});
   EXPECT_EQ(CountClasses(instances), (std::map<std::string, int>{{"pole", 2}, {"tree", 2}}));
+}
+
+TEST(SampleLabels, ClustersMatchGroundTruthOneToOneClosestFirst) {
+  const std::vector<Eigen::Vector2d> clusters = {{0.0, 0.0}, {0.3, 0.0}, {5.0, 5.0}, {9.0, 0.0}};
+  const std::vector<Eigen::Vector2d> truth = {{0.25, 0.0}, {5.5, 5.0}, {20.0, 0.0}};
+  const auto labels = LabelClustersByPositions(clusters, truth, {"pole", "tree", "pole"}, 1.0);
+  // (0.3, 0) is the closer of the two fragments: the other one is "none", like an eval FP.
+  EXPECT_EQ(labels, (std::vector<std::string>{"none", "pole", "tree", "none"}));
+  // Beyond max_distance no match: the tree 0.5 m off is none at 0.1 m.
+  EXPECT_EQ(LabelClustersByPositions(clusters, truth, {"pole", "tree", "pole"}, 0.1),
+            (std::vector<std::string>{"none", "pole", "none", "none"}));
+  EXPECT_EQ(LabelClustersByPositions(clusters, {}, {}, 1.0), std::vector<std::string>(4, "none"));
+}
+
+TEST(Samples, MapWithGroundTruthGivesCandidatesLabelledByPosition) {
+  const auto dir = test::ScratchDir();
+  PointCloud map;
+  test::AddPlane(map.points, -8, 8, -8, 8, 0.0, 0.08, 0.01, 1);
+  test::AddCylinder(map.points, -2, 1, 0.1, 0.05, 5.0, 0.05, 16, 0.003, 3);  // the pole
+  test::AddCylinder(map.points, 3, -3, 0.15, 0.05, 3.0, 0.05, 16, 0.003, 4);  // not in the truth
+  map.origin = {100.0, 200.0, 0.0};
+  WriteCloud(dir / "map.pcd", map);
+  LandmarkSet truth;
+  Landmark pole;
+  pole.id = 1;
+  pole.class_name = "pole";
+  pole.centroid = {98.0, 201.0, 2.5};  // map frame: the cloud's origin applied
+  truth.landmarks.push_back(pole);
+  std::filesystem::create_directories(dir / "ground_truth");
+  WriteLandmarksJson(dir / "ground_truth" / "landmarks.json", truth);
+
+  const SampleSpec spec = ParseSampleSpec("map:" + (dir / "map.pcd").string());
+  EXPECT_EQ(spec.kind, "map");
+  const auto objects = LoadSamples(spec, {});
+  EXPECT_EQ(CountClasses(objects), (std::map<std::string, int>{{"none", 1}, {"pole", 1}}));
+  for (const auto& o : objects) {
+    if (o.class_name == "pole") {
+      EXPECT_GT(o.cloud.size(), 1000u);
+    }
+  }
+  // Without its ground truth a map is no sample.
+  std::filesystem::remove(dir / "ground_truth" / "landmarks.json");
+  try {
+    LoadSamples(spec, {});
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.exit_code(), 2);
+    EXPECT_THAT(e.what(), HasSubstr("landmarks.json"));
+  }
 }
 
 TEST(Samples, LabelCountMismatchNamesTheLabelFile) {

@@ -1,4 +1,7 @@
 #include "landmarker/pipeline/evaluation.h"
+#include "landmarker/pipeline/observed.h"
+
+#include "../segmentation/scenes.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -110,6 +113,22 @@ TEST(Evaluation, TableAndJson) {
   EXPECT_DOUBLE_EQ(json["classes"][0]["f1"].get<double>(), 1.0);
   EXPECT_TRUE(json["classes"][0]["median_height_error"].is_null());
   EXPECT_EQ(json["matches"][0]["ground_truth_id"], 1);
+}
+
+TEST(ObservedLandmarks, OnlyLandmarksWithPointsAboveTheGroundCount) {
+  PointCloud map;
+  test::AddPlane(map.points, -10, 10, -10, 10, 0.0, 0.05, 0.0, 1);  // ground everywhere
+  test::AddCylinder(map.points, 2, 3, 0.1, 0.0, 3.0, 0.1, 8, 0.0, 2);  // one pole
+  map.origin = {50.0, 0.0, 0.0};
+  LandmarkSet truth;
+  truth.landmarks = {At(7, "pole", 52, 3), At(8, "pole", 45, -5)};  // map frame
+  const LandmarkSet observed = ObservedLandmarks(truth, map);
+  ASSERT_EQ(observed.landmarks.size(), 1u);
+  EXPECT_EQ(observed.landmarks[0].id, 7);  // the other stands on bare ground: not observed
+  ObservedOptions strict;
+  strict.min_points = 10000;
+  EXPECT_TRUE(ObservedLandmarks(truth, map, strict).landmarks.empty());
+  EXPECT_TRUE(ObservedLandmarks(truth, PointCloud{}).landmarks.empty());
 }
 
 }  // namespace

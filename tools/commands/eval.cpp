@@ -2,8 +2,11 @@
 #include "cli.h"
 
 #include "landmarker/core/error.h"
+#include "landmarker/io/cloud_io.h"
 #include "landmarker/io/landmarks_json.h"
+#include "landmarker/core/log.h"
 #include "landmarker/pipeline/evaluation.h"
+#include "landmarker/pipeline/observed.h"
 
 #include <fmt/format.h>
 
@@ -48,7 +51,17 @@ int RunEval(Invocation& invocation) {
     options.aliases.emplace_back(alias.substr(0, eq), alias.substr(eq + 1));
   }
   const LandmarkSet detections = ReadLandmarksJson(landmarks_path);
-  const LandmarkSet truth = ReadLandmarksJson(truth_path);
+  LandmarkSet truth = ReadLandmarksJson(truth_path);
+  if (auto map_path = invocation.Get("--observed-in")) {
+    ObservedOptions observed;
+    observed.min_points = static_cast<int>(invocation.GetInt("--min-points", observed.min_points));
+    if (observed.min_points < 1) throw UsageError("--min-points must be >= 1");
+    const CloudReadResult map = ReadCloudFile(*map_path);
+    const std::size_t before = truth.landmarks.size();
+    truth = ObservedLandmarks(truth, map.cloud, observed);
+    LogInfo("{}: {} of {} ground-truth landmarks observed (>= {} points within {} m)", *map_path,
+            truth.landmarks.size(), before, observed.min_points, observed.radius);
+  }
   const EvaluationReport report = EvaluateLandmarks(detections, truth, options);
   const std::string text = invocation.Has("--json") ? EvaluationToJson(report, options)
                                                     : FormatEvaluationTable(report);
@@ -65,7 +78,10 @@ const bool kRegistered = Register({
         "recall, F1 and the median xy and height errors of the matches. Both files use the\n"
         "landmarks.json schema (ground truth needs only class and centroid). --alias tree=pole\n"
         "scores trees as poles (PRBonn's pole ground truth counts trunks as pole-like).\n"
-        "Make ground truth from labelled scans with 'landmarker gt-from-labels'.",
+        "Make ground truth from labelled scans with 'landmarker gt-from-labels'. --observed-in\n"
+        "MAP scores only the ground truth the map observed (at least --min-points map points\n"
+        "more than 0.5 m above the ground within 0.5 m of it): a simulator lists landmarks\n"
+        "seen from far away that a cropped map never holds.",
     .options = {{"--landmarks", "FILE", "detected landmarks.json (required)"},
                 {"--ground-truth", "FILE", "ground-truth landmarks.json (required)"},
                 {"--max-distance", "M", "largest xy distance of a match (default 1.0)"},
@@ -73,6 +89,8 @@ const bool kRegistered = Register({
                 {"--center", "X,Y", "center of --range in the map frame (default 0,0)"},
                 {"--classes", "A,B", "classes to score (default: all present)"},
                 {"--alias", "FROM=TO", "score class FROM as TO in both files", true},
+                {"--observed-in", "MAP", "score only ground truth this map observed"},
+                {"--min-points", "N", "points a landmark needs in MAP to count (default 20)"},
                 {"--json", "", "machine-readable output"}},
     .run = RunEval,
 });

@@ -33,6 +33,7 @@ int RunTrain(Invocation& invocation) {
   scan_source.segmentation.outliers = config.outliers;
   scan_source.segmentation.don = config.don;
   scan_source.segmentation.clustering = config.clustering;
+  scan_source.segmentation.columns = config.columns;
   scan_source.segmentation.stitching = config.stitching;
   scan_source.segmentation.geometry = config.geometry;
   scan_source.ground_truth = config.ground_truth;
@@ -123,12 +124,15 @@ const bool kRegistered = Register({
         "  dales:DIR      DALES objects by file index (0-299 none, 300-399 pole, 400-499 tree)\n"
         "  objects:DIR    DIR/<class>/<file>: any class name, e.g. to add a class\n"
         "  clusters:FILE  a detect clusters.csv with a corrected class column (+ clusters.pcd)\n"
+        "  map:FILE       an accumulated map with FILE's folder/ground_truth/landmarks.json (a\n"
+        "                 simulated drive after build-map --output SIMDIR/map.pcd): detect's\n"
+        "                 candidates on the map, labelled as eval matches them (else none)\n"
         "The model stores its class names, the feature layout and settings, the training sources\n"
         "and the cross-validation figures. --cv K first reports a K-fold cross-validation\n"
         "(folds never split one object seen in several scans); --test scores the trained model on\n"
         "held-out samples (e.g. train on simulated drives, test on real scans). Settings: the\n"
         "features, forest and training sections of the configuration (and the front end's and\n"
-        "detect's candidate filter for scans:).",
+        "detect's candidate filter for scans: and map:).",
     .options = {{"--output", "FILE", "model file to write (.yml, or .yml.gz compressed)"},
                 {"--samples", "KIND:PATH", "labelled samples (see above)", true},
                 {"--cv", "K", "K-fold cross-validation before training (K >= 2)"},

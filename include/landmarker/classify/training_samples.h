@@ -16,6 +16,12 @@
 //   objects:DIR  one object per file, class = name of the subfolder (DIR/<class>/*.pcd|ply|xyz|
 //                bin|las): the way to add a class without code.
 //   A scans/instances PATH may end in "@N": use every N-th scan of it (overrides scan_step).
+//   map:FILE     an accumulated map (build-map output) with ground-truth landmark positions in
+//                <folder of FILE>/ground_truth/landmarks.json (a simulated drive: build-map
+//                --output SIMDIR/map.pcd). Objects are the map's detect candidates, labelled as
+//                `eval` would score them: matched one-to-one (closest first, within max_offset
+//                in xy) to a ground-truth landmark -> its class, else none. Detection runs on
+//                maps, and a map's objects differ from a single scan's (denser, more sides seen).
 //   clusters:FILE  a `detect` clusters.csv (first columns cluster_id,class; class corrected by a
 //                person; empty, "?" or "ignore" rows skipped) with the clusters.pcd beside it.
 
@@ -101,7 +107,7 @@ struct ScanClusterSource {
 };
 
 struct SampleSpec {
-  std::string kind;  ///< "scans", "instances", "dales", "objects", "clusters"
+  std::string kind;  ///< "scans", "instances", "dales", "objects", "clusters", "map"
   std::filesystem::path path;
   std::string text;   ///< as given
   int scan_step = 0;  ///< "@N" suffix of scans/instances paths; 0 = SampleOptions::scan_step
@@ -133,6 +139,14 @@ std::string ClassFromInstances(const std::vector<std::uint32_t>& cluster,
                                const std::vector<LabelledInstance>& instances,
                                const std::vector<int>& core_instance,
                                const std::vector<int>& core_size, const SampleOptions& options);
+
+/// Labels of clusters at `clusters` (xy) from ground-truth positions: greedy one-to-one matching,
+/// the closest pair first, within `max_distance` [m] (eval's rule); matched clusters get the
+/// ground truth's class, the others "none".
+std::vector<std::string> LabelClustersByPositions(const std::vector<Eigen::Vector2d>& clusters,
+                                                  const std::vector<Eigen::Vector2d>& truth,
+                                                  const std::vector<std::string>& truth_classes,
+                                                  double max_distance);
 
 /// Describes every object (parallel) and builds the training set. Classes are ordered none,
 /// pole, tree first (those present), then the others alphabetically.
