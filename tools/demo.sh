@@ -32,9 +32,9 @@ echo "[demo] running build-map -> detect -> label on $INPUT"
 "$LM" run --input "$INPUT" --output "$OUT/run" --overwrite
 
 if [[ -n "${SIM:-}" ]]; then
-  echo "[demo] detections vs the simulator's ground truth (landmarks the LiDAR saw, within 1 m):"
+  echo "[demo] detections vs the simulator's ground truth (landmarks the map holds, matched within 1 m):"
   "$LM" eval --landmarks "$OUT/run/detect/landmarks.json" \
-    --ground-truth "$SIM/ground_truth/landmarks.json" --quiet
+    --ground-truth "$SIM/ground_truth/landmarks.json" --observed-in "$OUT/run/map/map.pcd" --quiet
 fi
 echo "[demo] done:"
 echo "  COCO per camera:  $OUT/run/coco/"
