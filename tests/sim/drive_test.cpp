@@ -96,9 +96,13 @@ TEST_F(SimDrive, LayoutAndTimestampsAreConsistentAcrossStreams) {
   for (const char* stream : {"oxts", "image_02", "image_03"}) {
     EXPECT_EQ(ReadStamps(drive() / stream / "timestamps.txt"), stamp) << stream;
   }
-  EXPECT_EQ(ReadFileToString(drive() / "oxts" / "dataformat.txt"),
-            ReadFileToString(test::DataPath("kitti_raw/2011_09_26/2011_09_26_drive_0001_sync/oxts/dataformat.txt")))
-      << "(skip: real data absent)";
+  // The same dataformat.txt as the real drive (compared only where the real data is present).
+  const fs::path real_format = test::DataPath("kitti_raw/2011_09_26/2011_09_26_drive_0001_sync/oxts/dataformat.txt");
+  if (fs::exists(real_format)) {
+    EXPECT_EQ(ReadFileToString(drive() / "oxts" / "dataformat.txt"), ReadFileToString(real_format));
+  } else {
+    EXPECT_FALSE(ReadFileToString(drive() / "oxts" / "dataformat.txt").empty());
+  }
   const auto calib = ReadCalibration(date());
   for (int i = 0; i < kFrames; ++i) {
     EXPECT_TRUE(fs::exists(drive() / "velodyne_points" / "data" / Name(i, ".bin")));
