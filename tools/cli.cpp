@@ -9,6 +9,8 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <cstdio>
 #include <iostream>
 #include <new>
@@ -252,7 +254,14 @@ int Main(int argc, char** argv) {
     if (invocation.Has("--quiet")) SetLogLevel(LogLevel::kWarn);
     if (invocation.Has("--verbose")) SetLogLevel(LogLevel::kDebug);
     if (auto mode = invocation.Get("--progress")) SetProgressMode(ParseProgressMode(*mode));
-    return spec.run(invocation);
+    const int code = spec.run(invocation);
+    // Machine output on stdout is a result too: a full disk or closed pipe must not exit 0.
+    errno = 0;
+    if (std::fflush(stdout) != 0 || std::ferror(stdout)) {
+      throw IoError("stdout", errno ? fmt::format("write failed: {}", std::strerror(errno))
+                                    : std::string("write failed (disk full or not writable)"));
+    }
+    return code;
   } catch (const Error& e) {
     std::fprintf(stderr, "landmarker %s: error: %s\n", spec.name.c_str(), e.what());
     if (e.kind() == ErrorKind::kUsage) {

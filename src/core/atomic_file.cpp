@@ -26,6 +26,18 @@ fs::path TempSibling(const fs::path& target) {
 
 AtomicFile::AtomicFile(fs::path target) : target_(std::move(target)), temp_(TempSibling(target_)) {
   std::error_code ec;
+  // A device or pipe (/dev/null, /dev/full, /dev/stdout) is written in place: renaming a
+  // temporary file over it would replace the device node (and, as root, succeed). temp_ ==
+  // target_ marks this mode; nothing is then removed or renamed.
+  const fs::file_status status = fs::status(target_, ec);
+  if (!ec && fs::exists(status)) {
+    if (fs::is_directory(status)) throw IoError(target_.string(), "is a folder, expected a file");
+    if (!fs::is_regular_file(status)) {
+      temp_ = target_;
+      return;
+    }
+  }
+  ec.clear();
   if (target_.has_parent_path()) fs::create_directories(target_.parent_path(), ec);
   if (ec) throw IoError(target_.parent_path().string(), "cannot create folder: " + ec.message());
 }
@@ -33,6 +45,7 @@ AtomicFile::AtomicFile(fs::path target) : target_(std::move(target)), temp_(Temp
 AtomicFile::~AtomicFile() {
   if (committed_) return;
   if (stream_.is_open()) stream_.close();
+  if (temp_ == target_) return;  // a device: never remove it
   std::error_code ec;
   fs::remove(temp_, ec);
 }
@@ -56,6 +69,10 @@ void AtomicFile::Commit() {
     }
   }
   std::error_code ec;
+  if (temp_ == target_) {
+    committed_ = true;
+    return;
+  }
   if (!fs::exists(temp_, ec)) throw IoError(target_.string(), "nothing was written");
   fs::rename(temp_, target_, ec);
   if (ec) throw IoError(target_.string(), "cannot move into place: " + ec.message());

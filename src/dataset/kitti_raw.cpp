@@ -57,10 +57,19 @@ fs::path ResolveDriveFolder(const fs::path& input, const std::string& drive) {
                                fmt::join(names, ", ")));
 }
 
-// Timestamps of a stream, or empty when the file is absent.
+// Timestamps of a stream, or empty when the file is absent. A stream whose clock goes backwards
+// is a corrupt file (frames would be matched to the wrong poses), not a frame to skip.
 std::vector<std::int64_t> StreamStamps(const fs::path& file) {
   if (!fs::exists(file)) return {};
-  return ReadTimestampFile(file, TimestampFormat::kDateTime);
+  auto stamps = ReadTimestampFile(file, TimestampFormat::kDateTime);
+  for (std::size_t i = 1; i < stamps.size(); ++i) {
+    if (stamps[i] <= stamps[i - 1]) {
+      throw InputError(file.string(),
+                       fmt::format("line {}: timestamp {} is not after line {} ({})", i + 1,
+                                   FormatTimestamp(stamps[i]), i, FormatTimestamp(stamps[i - 1])));
+    }
+  }
+  return stamps;
 }
 
 }  // namespace
@@ -119,6 +128,14 @@ InsFix ParseOxtsLine(const std::string& line, const std::string& file) {
     throw InputError(file, fmt::format("expected 30 OXTS values, got {}", v.size()));
   if (std::abs(v[0]) > 90.0 || std::abs(v[1]) > 180.0) {
     throw InputError(file, fmt::format("latitude/longitude out of range: {} {}", v[0], v[1]));
+  }
+  // Garbage that parses as numbers would otherwise become infinite or NaN poses downstream.
+  if (std::abs(v[2]) > 1e5) throw InputError(file, fmt::format("altitude out of range: {} m", v[2]));
+  for (int k = 3; k < 6; ++k) {
+    if (std::abs(v[k]) > 4.0 * M_PI) {
+      throw InputError(file, fmt::format("OXTS value {} (roll/pitch/yaw) out of range: {} rad",
+                                         k + 1, v[k]));
+    }
   }
   InsFix fix;
   fix.position = {v[0], v[1], v[2]};

@@ -53,6 +53,9 @@ bool Fraction(std::string_view s, std::int64_t& ns) {
   return true;
 }
 
+// Whole seconds whose nanoseconds (plus a fraction) fit in int64: about 1677..2262.
+constexpr std::int64_t kMaxSeconds = std::numeric_limits<std::int64_t>::max() / 1'000'000'000 - 1;
+
 }  // namespace
 
 std::optional<std::int64_t> ParseDateTimeNs(std::string_view text) {
@@ -76,6 +79,7 @@ std::optional<std::int64_t> ParseDateTimeNs(std::string_view text) {
   const std::int64_t days =
       DaysFromCivil(year, static_cast<unsigned>(month), static_cast<unsigned>(day));
   const std::int64_t seconds = days * 86400 + hour * 3600 + minute * 60 + second;
+  if (seconds > kMaxSeconds || seconds < -kMaxSeconds) return std::nullopt;  // int64 ns overflow
   return seconds * 1'000'000'000 + fraction;
 }
 
@@ -98,7 +102,7 @@ std::optional<std::int64_t> ParseSecondsNs(std::string_view text) {
   }
   const std::size_t dot = s.find('.');
   const std::string_view whole = s.substr(0, dot);
-  if (whole.empty() && dot == std::string_view::npos) return std::nullopt;
+  if (whole.empty() && (dot == std::string_view::npos || dot + 1 >= s.size())) return std::nullopt;
   if (whole.size() > 10) return std::nullopt;  // > 300 years: not a timestamp in seconds
   std::int64_t seconds = 0;
   for (char c : whole) {
@@ -110,6 +114,7 @@ std::optional<std::int64_t> ParseSecondsNs(std::string_view text) {
       !Fraction(s.substr(dot + 1), fraction)) {
     return std::nullopt;
   }
+  if (seconds > kMaxSeconds) return std::nullopt;  // int64 ns overflow
   const std::int64_t ns = seconds * 1'000'000'000 + fraction;
   return negative ? -ns : ns;
 }

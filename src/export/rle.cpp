@@ -100,7 +100,9 @@ Rle RleFromString(const std::string& counts, int height, int width, const std::s
       if (p >= counts.size()) throw InputError(source, "RLE counts string ends inside a number");
       const int c = static_cast<unsigned char>(counts[p]) - 48;
       if (c < 0 || c > 63) throw InputError(source, fmt::format("RLE counts has a bad character at {}", p));
-      if (k > 12) throw InputError(source, "RLE counts has a number that is too long");
+      // 12 groups are 60 bits, more than any run of a 2^31 x 2^31 image; a 13th would shift
+      // the sign extension below by 65 bits (undefined behaviour).
+      if (k >= 12) throw InputError(source, "RLE counts has a number that is too long");
       x |= static_cast<long long>(c & 0x1f) << (5 * k);
       more = (c & 0x20) != 0;
       ++p;

@@ -39,6 +39,16 @@ double ParseNumber(const json& object, const char* key, double fallback, const s
   return j.get<double>();
 }
 
+// An integer-valued number in [lo, hi] (a double outside int's range cannot be cast safely).
+int ParseInt(const json& object, const char* key, int fallback, int lo, int hi,
+             const std::string& source, const std::string& where) {
+  const double x = ParseNumber(object, key, fallback, source, where);
+  if (x < lo || x > hi || x != std::floor(x)) {
+    throw InputError(source, fmt::format("{}: '{}' must be an integer in [{}, {}]", where, key, lo, hi));
+  }
+  return static_cast<int>(x);
+}
+
 json VectorJson(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
 
 }  // namespace
@@ -104,8 +114,8 @@ LandmarkSet ParseLandmarksJson(const std::string& text, const std::string& sourc
     l.score = ParseNumber(j, "score", 1.0, source, where);
     l.height = ParseNumber(j, "height", 0.0, source, where);
     l.diameter = ParseNumber(j, "diameter", 0.0, source, where);
-    l.num_points = static_cast<int>(ParseNumber(j, "num_points", 0.0, source, where));
-    l.cluster_id = static_cast<int>(ParseNumber(j, "cluster_id", -1.0, source, where));
+    l.num_points = ParseInt(j, "num_points", 0, 0, 1 << 30, source, where);
+    l.cluster_id = ParseInt(j, "cluster_id", -1, -1, 1 << 30, source, where);
     set.landmarks.push_back(std::move(l));
   }
   return set;

@@ -25,6 +25,12 @@ class FdCloser {
   int fd_;
 };
 
+// data() of an empty file: a valid pointer, so that readers may form data() + offset (UB on
+// nullptr, found by fuzzing) before their size checks refuse the file.
+const std::uint8_t kEmpty[1] = {0};
+// Pipes and devices are read into memory; bound it so that /dev/zero cannot run forever.
+constexpr std::size_t kMaxStreamBytes = std::size_t{1} << 30;
+
 }  // namespace
 
 MappedFile::MappedFile(const std::filesystem::path& path) {
@@ -43,7 +49,7 @@ MappedFile::MappedFile(const std::filesystem::path& path) {
   if (S_ISREG(st.st_mode)) {
     size_ = static_cast<std::size_t>(st.st_size);
     if (size_ == 0) {
-      data_ = copy_.data();
+      data_ = kEmpty;
       return;
     }
     void* p = mmap(nullptr, size_, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
@@ -65,8 +71,11 @@ MappedFile::MappedFile(const std::filesystem::path& path) {
     }
     if (n == 0) break;
     copy_.insert(copy_.end(), buffer, buffer + n);
+    if (copy_.size() > kMaxStreamBytes) {
+      throw InputError(name, "not a regular file and larger than 1 GiB (endless device?)");
+    }
   }
-  data_ = copy_.data();
+  data_ = copy_.empty() ? kEmpty : copy_.data();
   size_ = copy_.size();
 }
 
