@@ -13,6 +13,7 @@
 #include <cstring>
 #include <cstdio>
 #include <iostream>
+#include <sstream>
 #include <new>
 
 namespace landmarker::cli {
@@ -275,6 +276,15 @@ int Main(int argc, char** argv) {
     std::fprintf(stderr, "landmarker %s: internal error: %s\n", spec.name.c_str(), e.what());
     return 1;
   }
+}
+
+std::vector<std::string> SplitCommaList(const std::string& text) {
+  std::vector<std::string> items;
+  std::stringstream in(text);
+  for (std::string item; std::getline(in, item, ',');) {
+    if (!item.empty()) items.push_back(item);
+  }
+  return items;
 }
 
 }  // namespace landmarker::cli

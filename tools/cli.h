@@ -68,4 +68,7 @@ class Invocation {
 /// Runs `landmarker ARGS...`; returns the exit code (0 ok, 1 runtime failure, 2 usage/input).
 int Main(int argc, char** argv);
 
+/// "a,b,,c" -> {"a", "b", "c"}: the comma lists of options such as --cameras and --classes.
+std::vector<std::string> SplitCommaList(const std::string& text);
+
 }  // namespace landmarker::cli

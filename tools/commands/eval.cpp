@@ -16,15 +16,6 @@
 namespace landmarker::cli {
 namespace {
 
-std::vector<std::string> SplitList(const std::string& text) {
-  std::vector<std::string> out;
-  std::stringstream s(text);
-  for (std::string item; std::getline(s, item, ',');) {
-    if (!item.empty()) out.push_back(item);
-  }
-  return out;
-}
-
 int RunEval(Invocation& invocation) {
   const std::string landmarks_path = invocation.Require("--landmarks");
   const std::string truth_path = invocation.Require("--ground-truth");
@@ -34,7 +25,7 @@ int RunEval(Invocation& invocation) {
   options.range = invocation.GetDouble("--range", 0.0);
   if (options.range < 0.0) throw UsageError("--range must not be negative");
   if (auto center = invocation.Get("--center")) {
-    const auto parts = SplitList(*center);
+    const auto parts = SplitCommaList(*center);
     try {
       if (parts.size() != 2) throw std::invalid_argument("count");
       options.center = {std::stod(parts[0]), std::stod(parts[1])};
@@ -42,7 +33,7 @@ int RunEval(Invocation& invocation) {
       throw UsageError(fmt::format("--center needs X,Y, got '{}'", *center));
     }
   }
-  if (auto classes = invocation.Get("--classes")) options.classes = SplitList(*classes);
+  if (auto classes = invocation.Get("--classes")) options.classes = SplitCommaList(*classes);
   for (const auto& alias : invocation.All("--alias")) {
     const auto eq = alias.find('=');
     if (eq == std::string::npos || eq == 0 || eq + 1 == alias.size()) {

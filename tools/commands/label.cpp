@@ -31,16 +31,6 @@ double SecondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-std::vector<std::string> SplitList(const std::string& text) {
-  std::vector<std::string> items;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    if (!item.empty()) items.push_back(item);
-  }
-  return items;
-}
-
 // The map.json build-map writes beside a map (same rule as ReadMapOrigin).
 fs::path MapJsonOf(const fs::path& map) {
   fs::path meta = map;
@@ -65,7 +55,7 @@ int RunLabel(Invocation& invocation) {
   if (invocation.Has("--yolo")) config.labels.yolo = true;
   if (invocation.Has("--overlay-points")) config.labels.overlay_points = true;
   if (invocation.Has("--no-overlays")) config.labels.overlays = false;
-  if (auto v = invocation.Get("--cameras")) config.labels.cameras = SplitList(*v);
+  if (auto v = invocation.Get("--cameras")) config.labels.cameras = SplitCommaList(*v);
   if (auto v = invocation.Get("--frames")) {
     ParseFrameRange(*v, "--frames");  // a usage error before any work
     config.dataset.frames = *v;

@@ -18,16 +18,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::vector<std::string> SplitList(const std::string& text) {
-  std::vector<std::string> items;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    if (!item.empty()) items.push_back(item);
-  }
-  return items;
-}
-
 int RunRun(Invocation& invocation) {
   const fs::path input = invocation.Require("--input");
   // Checked first: an existing non-empty folder is refused before any work.
@@ -46,7 +36,7 @@ int RunRun(Invocation& invocation) {
     config.detect.method = *v;
   }
   if (auto v = invocation.Get("--model")) config.detect.model = *v;
-  if (auto v = invocation.Get("--cameras")) config.labels.cameras = SplitList(*v);
+  if (auto v = invocation.Get("--cameras")) config.labels.cameras = SplitCommaList(*v);
   if (auto v = invocation.Get("--mask-format")) {
     if (*v != "polygon" && *v != "rle") {
       throw UsageError(fmt::format("--mask-format must be polygon or rle, got '{}'", *v));

@@ -7,6 +7,7 @@
 #include "landmarker/classify/training_samples.h"
 #include "landmarker/core/error.h"
 #include "landmarker/core/log.h"
+#include "landmarker/pipeline/run.h"
 
 #include <fmt/format.h>
 
@@ -30,12 +31,7 @@ int RunTrain(Invocation& invocation) {
     throw ConfigError(fmt::format("{}", fmt::join(problems, "; ")));
   }
   ScanClusterSource scan_source;
-  scan_source.segmentation.outliers = config.outliers;
-  scan_source.segmentation.don = config.don;
-  scan_source.segmentation.clustering = config.clustering;
-  scan_source.segmentation.columns = config.columns;
-  scan_source.segmentation.stitching = config.stitching;
-  scan_source.segmentation.geometry = config.geometry;
+  scan_source.segmentation = DetectionOptionsFromConfig(config).segmentation;  // as detect
   scan_source.ground_truth = config.ground_truth;
   scan_source.min_height = config.detect.filter_min_height;
   scan_source.max_xy_extent = config.detect.filter_max_xy_extent;
