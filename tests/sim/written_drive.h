@@ -53,7 +53,9 @@ inline std::int64_t ParseStamp(const std::string& line) {
   char frac[16] = {};
   EXPECT_EQ(std::sscanf(line.c_str(), "%d-%d-%d %d:%d:%d.%9s", &y, &mo, &d, &h, &mi, &s, frac), 7) << line;
   EXPECT_EQ(std::strlen(frac), 9u) << line;
-  const std::int64_t days = y * 400LL + mo * 31LL + d;  // monotone, not calendar-exact
+  // Monotone, not calendar-exact; counted from 2000 so that the ns fit in int64 (UBSan found
+  // the overflow of counting from year 0).
+  const std::int64_t days = (y - 2000) * 400LL + mo * 31LL + d;
   return ((days * 24 + h) * 60 + mi) * 60000000000LL + s * 1000000000LL + std::atoll(frac);
 }
 
