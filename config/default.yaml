@@ -138,6 +138,9 @@ outliers:
 # cross-section (0.1-0.3 m for poles), radius_large ~ 10x that. A lower threshold keeps
 # more of poles seen from one side (single scans); a higher one removes more of cars
 # and bushes. 'consistent' orientation needs no viewpoint and is right for maps.
+# Points whose radius_large neighbourhood is a vertical line (linearity >= line_linearity,
+# axis within line_max_tilt_deg of vertical) are kept too: free-standing thin poles, whose
+# |DoN| is near 0 above the ground. line_linearity 1 turns this off.
 don:
   # small normal radius [m]; about the cross-section of the objects to keep
   radius_small: 0.2
@@ -151,6 +154,10 @@ don:
   viewpoint: [0.0, 0.0, 0.0]
   # large-radius normals: take voxels crossed by the sphere whole by their centroid (much faster, >99% of |DoN| within 0.05 of exact)
   approximate_large: true
+  # also keep points whose radius_large neighbourhood is a line this straight ((l1-l2)/l1) [0-1]; 1 = off
+  line_linearity: 0.9
+  # ... and whose line is within this angle of vertical [deg]
+  line_max_tilt_deg: 15.0
 
 # Euclidean clustering of the DoN points. tolerance is the trade-off of the method: large
 # enough to keep a sparse pole (far from the sensor: vertical ring spacing) in one piece,
@@ -232,6 +239,8 @@ rules:
   max_tilt_deg: 20.0
   # largest gap between the cluster's lowest point and the ground [m]
   max_base_gap: 0.5
+  # largest gap when an object next to it (a parked car) may hide its foot [m]
+  max_hidden_base_gap: 2.0
   # largest share of map points standing right around the cluster (per cluster point)
   max_clutter: 2.0
 
@@ -248,6 +257,8 @@ detect:
   filter_max_xy_extent: 10.0
   # forest candidates start at most this far above the ground [m]
   filter_max_base_gap: 1.5
+  # ... or this far when an object next to them may hide their foot [m]
+  filter_max_hidden_base_gap: 2.5
   # forest decisions below this score become none [0-1]
   min_score: 0.0
 

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Reproduces the shipped classifier config/models/default.yml.gz and its report
-# config/models/default_report.txt from: four simulated drives (seeds 2-5, 100 frames, HDL-64E
+# config/models/default_report.txt from: eight simulated drives (seeds 2-9, 100 frames, HDL-64E
 # density; every 4th scan and the accumulated map of each drive, since detect runs on maps), the
 # DALES objects and the SemanticKITTI seq 07 scans of the real data folder (each used only when
 # present). Deterministic: the same inputs give the same model.
@@ -14,7 +14,7 @@ SIM_DIR="$BUILD_DIR/default_model_drives"
 [[ -x "$LM" ]] || { echo "build first: $LM not found" >&2; exit 2; }
 
 samples=()
-for seed in 2 3 4 5; do
+for seed in 2 3 4 5 6 7 8 9; do
   drive="$SIM_DIR/sim$seed"
   if [[ ! -d "$drive" ]]; then
     "$LM" simulate --output "$drive" --seed "$seed" --frames 100 --quiet --progress none \

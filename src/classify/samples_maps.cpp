@@ -73,7 +73,7 @@ std::vector<LabelledObject> LoadMapSamples(const fs::path& map_file, const Sampl
   for (std::size_t c = 0; c < seg.clusters.size(); ++c) {
     const ClusterGeometry& g = seg.clusters[c].geometry;
     if (g.height < source.min_height || g.xy_extent > source.max_xy_extent ||
-        g.base_gap > source.max_base_gap) {
+        !StandsOnGround(g, source.max_base_gap, source.max_hidden_base_gap)) {
       continue;
     }
     candidates.push_back(c);

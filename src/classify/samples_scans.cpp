@@ -199,7 +199,7 @@ std::vector<LabelledObject> LoadScanSamples(const fs::path& dir, const SampleOpt
         }
         const ClusterGeometry& g = cluster.geometry;
         if (g.height < scan_source.min_height || g.xy_extent > scan_source.max_xy_extent ||
-            g.base_gap > scan_source.max_base_gap) {
+            !StandsOnGround(g, scan_source.max_base_gap, scan_source.max_hidden_base_gap)) {
           ++filtered;
           continue;
         }

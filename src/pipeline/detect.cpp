@@ -16,7 +16,7 @@ double SecondsSince(std::chrono::steady_clock::time_point start) {
 
 bool PassesForestFilter(const ClusterGeometry& g, const DetectOptions& o) {
   return g.height >= o.filter_min_height && g.xy_extent <= o.filter_max_xy_extent &&
-         g.base_gap <= o.filter_max_base_gap;
+         StandsOnGround(g, o.filter_max_base_gap, o.filter_max_hidden_base_gap);
 }
 
 void DecideByRules(const DetectionOptions& options, DetectionResult& result) {

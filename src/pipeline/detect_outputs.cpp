@@ -22,11 +22,11 @@ std::string ClusterCsv(const DetectionResult& result) {
                                                               : (result.method == "rules" ? "rejected" : "classified"));
     text += fmt::format(
         "{},{},{:.3f},{},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},"
-        "{:.2f},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{},{},{}\n",
+        "{:.2f},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{},{},{},{}\n",
         d.cluster_id, d.class_name, d.score, g.num_points, g.centroid.x(), g.centroid.y(),
         g.centroid.z(), g.height, g.diameter, g.extent_x, g.extent_y, g.extent_z, g.xy_extent,
         g.verticality(), g.tilt_deg, linearity, g.base.x(), g.base.y(), g.base.z(), g.base_gap,
-        g.ground_found ? 1 : 0,
+        g.ground_found ? 1 : 0, g.foot_occluded ? 1 : 0,
         std::isfinite(g.clutter) ? fmt::format("{:.3f}", g.clutter) : std::string(), status);
   }
   return text;

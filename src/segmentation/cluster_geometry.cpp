@@ -13,6 +13,11 @@ constexpr std::int64_t kCellBias = std::int64_t{1} << 30;  // keeps 2-D cell coo
 constexpr double kClutterMaxWidth = 2.0;       // wider clusters get no clutter figure [m]
 constexpr double kClutterRing[2] = {0.2, 0.7};  // ring outside the cluster's radius [m]
 constexpr double kClutterAboveGround = 0.5;    // ignore the ground and curbs [m]
+constexpr double kOccluderMinGap = 0.5;          // smaller gaps need no explanation [m]
+constexpr double kOccluderRing[2] = {0.3, 4.0};  // where an occluder may stand, outside the radius [m]
+constexpr double kOccluderBand = 0.5;            // it reaches up to the cluster's lowest point [m]
+constexpr double kOccluderAboveGround = 0.3;     // and is not the ground or a curb [m]
+constexpr std::size_t kOccluderMinPoints = 10;
 
 std::uint64_t CellKey(std::int64_t ix, std::int64_t iy) {
   return (static_cast<std::uint64_t>(ix + kCellBias) << 32) |
@@ -232,7 +237,22 @@ ClusterGeometry ComputeClusterGeometry(const std::vector<Eigen::Vector3f>& point
                                                    radius + kClutterRing[1], z0, g.z_max);
     g.clutter = static_cast<double>(around) / static_cast<double>(std::max<std::size_t>(own, 1));
   }
+
+  // A foot hidden from the sensor leaves the cluster floating; a car, a wall or a hedge that
+  // rises to where the cluster starts is what hides it.
+  if (g.base_gap > kOccluderMinGap) {
+    const double z1 = g.z_min;
+    const double z0 = std::max(z1 - kOccluderBand, g.ground_z + kOccluderAboveGround);
+    const double radius = 0.5 * g.xy_extent;
+    g.foot_occluded = z1 > z0 && context.CountInRing(g.centroid.head<2>(), radius + kOccluderRing[0],
+                                                     radius + kOccluderRing[1], z0, z1) >=
+                                     kOccluderMinPoints;
+  }
   return g;
+}
+
+bool StandsOnGround(const ClusterGeometry& g, double max_gap, double max_hidden_gap) {
+  return g.base_gap <= max_gap || (g.foot_occluded && g.base_gap <= max_hidden_gap);
 }
 
 }  // namespace landmarker

@@ -40,7 +40,10 @@ DonResult ComputeDon(const std::vector<Eigen::Vector3f>& points, const DonOption
   large.radius = options.radius_large;
   large.viewpoint = viewpoint;
   large.approximate = options.approximate_large;
-  const std::vector<Eigen::Vector3f> n_large = EstimateNormals(points, large);
+  const bool lines = options.line_linearity < 1.0;
+  NormalsAndShape shape_large = lines ? EstimateNormalsAndShape(points, large)
+                                      : NormalsAndShape{EstimateNormals(points, large), {}, {}};
+  const std::vector<Eigen::Vector3f>& n_large = shape_large.normals;
   result.seconds_large = SecondsSince(start);
 
   const bool consistent = options.orientation != "viewpoint";
@@ -50,8 +53,18 @@ DonResult ComputeDon(const std::vector<Eigen::Vector3f>& points, const DonOption
     const auto k = static_cast<std::size_t>(i);
     result.magnitude[k] = DonMagnitude(n_small[k], n_large[k], consistent);
   }
+  const float min_axis_z = static_cast<float>(std::cos(options.line_max_tilt_deg * M_PI / 180.0));
+  const auto on_vertical_line = [&](std::size_t i) {
+    return lines && shape_large.linearity[i] >= options.line_linearity &&
+           shape_large.axis_vertical[i] >= min_axis_z;
+  };
   for (std::size_t i = 0; i < points.size(); ++i) {
-    if (result.magnitude[i] > options.threshold) result.kept.push_back(static_cast<std::uint32_t>(i));
+    if (result.magnitude[i] > options.threshold) {
+      result.kept.push_back(static_cast<std::uint32_t>(i));
+    } else if (on_vertical_line(i)) {
+      result.kept.push_back(static_cast<std::uint32_t>(i));
+      ++result.kept_as_line;
+    }
   }
   return result;
 }

@@ -99,10 +99,16 @@ void AddVoxel(Moments& m, const VoxelStats& w, const Eigen::Vector3d& reference)
   m.AddSet(w.n, w.centroid - reference, w.scatter);
 }
 
-Eigen::Vector3f NormalOf(const Moments& m, const Eigen::Vector3f& point,
-                         const Eigen::Vector3d& viewpoint) {
-  constexpr float kNan = std::numeric_limits<float>::quiet_NaN();
-  if (m.n < 3.0) return Eigen::Vector3f::Constant(kNan);
+struct LocalFit {
+  Eigen::Vector3f normal = Eigen::Vector3f::Constant(std::numeric_limits<float>::quiet_NaN());
+  float linearity = 0.0f;
+  float axis_vertical = 0.0f;
+};
+
+LocalFit FitOf(const Moments& m, const Eigen::Vector3f& point, const Eigen::Vector3d& viewpoint,
+               bool with_shape) {
+  LocalFit fit;
+  if (m.n < 3.0) return fit;
   const Eigen::Vector3d mean = m.s1 / m.n;
   Eigen::Matrix3d c;
   c(0, 0) = m.xx / m.n - mean.x() * mean.x();
@@ -114,21 +120,33 @@ Eigen::Vector3f NormalOf(const Moments& m, const Eigen::Vector3f& point,
   c(1, 0) = c(0, 1);
   c(2, 0) = c(0, 2);
   c(2, 1) = c(1, 2);
-  if (!(c.trace() > 1e-14)) return Eigen::Vector3f::Constant(kNan);
+  if (!(c.trace() > 1e-14)) return fit;
   const Eigen::Vector3d values = seg::SymmetricEigenvalues(c);
   Eigen::Vector3d normal = seg::SymmetricEigenvector(c, values[0]);
   const Eigen::Vector3d to_view = viewpoint - (point.cast<double>());
   if (to_view.dot(normal) < 0.0) normal = -normal;
-  return normal.cast<float>();
+  fit.normal = normal.cast<float>();
+  if (with_shape && values[2] > 0.0) {
+    fit.linearity = static_cast<float>((values[2] - values[1]) / values[2]);
+    fit.axis_vertical = static_cast<float>(std::abs(seg::SymmetricEigenvector(c, values[2]).z()));
+  }
+  return fit;
 }
 
 }  // namespace
 
-std::vector<Eigen::Vector3f> EstimateNormals(const std::vector<Eigen::Vector3f>& points,
-                                             const NormalOptions& options) {
+namespace {
+
+NormalsAndShape Estimate(const std::vector<Eigen::Vector3f>& points, const NormalOptions& options,
+                         bool with_shape) {
   const std::size_t n = points.size();
-  std::vector<Eigen::Vector3f> normals(n);
-  if (n == 0) return normals;
+  NormalsAndShape result;
+  result.normals.resize(n);
+  if (with_shape) {
+    result.linearity.resize(n);
+    result.axis_vertical.resize(n);
+  }
+  if (n == 0) return result;
   const int cells = options.cells_per_radius > 0 ? options.cells_per_radius
                                                  : (options.approximate ? 8 : 2);
   const double radius = options.radius;
@@ -143,7 +161,7 @@ std::vector<Eigen::Vector3f> EstimateNormals(const std::vector<Eigen::Vector3f>&
     }
   }
 
-  std::vector<Eigen::Vector3f> unique_normals(grid.points.size());
+  std::vector<LocalFit> unique_fits(grid.points.size());
   const double block_edge = grid.block_edge();
   const int max_block = (1 << (seg::kAxisBits - grid.block_shift)) - 1;
   const auto block_index = [&](double coordinate, int axis) {
@@ -225,7 +243,7 @@ std::vector<Eigen::Vector3f> EstimateNormals(const std::vector<Eigen::Vector3f>&
               }
             }
           }
-          unique_normals[i] = NormalOf(sum, p, options.viewpoint);
+          unique_fits[i] = FitOf(sum, p, options.viewpoint, with_shape);
         }
       }
     }
@@ -234,10 +252,27 @@ std::vector<Eigen::Vector3f> EstimateNormals(const std::vector<Eigen::Vector3f>&
   ThrowIfCancelled();
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < static_cast<std::int64_t>(n); ++i) {
-    normals[static_cast<std::size_t>(i)] =
-        unique_normals[grid.unique_of_input[static_cast<std::size_t>(i)]];
+    const auto k = static_cast<std::size_t>(i);
+    const LocalFit& fit = unique_fits[grid.unique_of_input[k]];
+    result.normals[k] = fit.normal;
+    if (with_shape) {
+      result.linearity[k] = fit.linearity;
+      result.axis_vertical[k] = fit.axis_vertical;
+    }
   }
-  return normals;
+  return result;
+}
+
+}  // namespace
+
+std::vector<Eigen::Vector3f> EstimateNormals(const std::vector<Eigen::Vector3f>& points,
+                                             const NormalOptions& options) {
+  return Estimate(points, options, /*with_shape=*/false).normals;
+}
+
+NormalsAndShape EstimateNormalsAndShape(const std::vector<Eigen::Vector3f>& points,
+                                        const NormalOptions& options) {
+  return Estimate(points, options, /*with_shape=*/true);
 }
 
 }  // namespace landmarker

@@ -65,9 +65,11 @@ SegmentationResult Segment(const PointCloud& map, const SegmentationOptions& opt
   clock.Lap();
   result.stages.push_back({"normals_small", don.seconds_small, inliers.size(), inliers.size()});
   result.stages.push_back({"normals_large", don.seconds_large, inliers.size(), inliers.size()});
-  LogInfo("don: normals r={} m in {:.2f} s, r={} m in {:.2f} s; {} of {} points above {}",
+  LogInfo("don: normals r={} m in {:.2f} s, r={} m in {:.2f} s; {} of {} points kept ({} above "
+          "{}, {} on vertical lines)",
           options.don.radius_small, don.seconds_small, options.don.radius_large,
-          don.seconds_large, don.kept.size(), inliers.size(), options.don.threshold);
+          don.seconds_large, don.kept.size(), inliers.size(), don.kept.size() - don.kept_as_line,
+          options.don.threshold, don.kept_as_line);
   for (std::size_t i = 0; i < inliers.size(); ++i) result.don_magnitude[inlier_index[i]] = don.magnitude[i];
 
   // With stitching, small fragments survive clustering and the size limits apply afterwards.

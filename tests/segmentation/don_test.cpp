@@ -68,6 +68,55 @@ TEST(Don, RemovesGroundAndWallKeepsPole) {
   }
 }
 
+/// The side of a thin vertical pole a drive past sees: an arc of +-70 deg facing +x.
+void AddPoleSeenFromOneSide(std::vector<Eigen::Vector3f>& out, double cx, double cy, double radius,
+                            double z0, double z1) {
+  for (double z = z0; z <= z1 + 1e-9; z += 0.04) {
+    for (int k = -6; k <= 6; ++k) {
+      const double a = k * (70.0 / 6.0) * M_PI / 180.0;
+      out.emplace_back(cx + radius * std::cos(a), cy + radius * std::sin(a), z);
+    }
+  }
+}
+
+// A thin pole seen from one side has the same normal at both radii above the ground (|DoN| near
+// 0), so |DoN| alone drops its upper part; the vertical-line rule keeps it, and keeps neither a
+// horizontal wire nor the ground.
+TEST(Don, KeepsFreeStandingThinPoleByItsVerticalLine) {
+  std::vector<Eigen::Vector3f> points;
+  test::AddPlane(points, -8, 8, -8, 8, 0.0, 0.08, 0.01, 1);
+  const std::size_t ground_end = points.size();
+  AddPoleSeenFromOneSide(points, 0.0, 0.0, 0.04, 0.05, 6.0);
+  const std::size_t pole_end = points.size();
+  for (double y = -6; y <= 6; y += 0.04) points.emplace_back(3.0f, static_cast<float>(y), 6.0f);
+  auto kept_share = [&](const DonResult& don, std::size_t begin, std::size_t end, float min_z) {
+    std::vector<bool> kept(points.size(), false);
+    for (auto i : don.kept) kept[i] = true;
+    std::size_t all = 0, in = 0;
+    for (std::size_t i = begin; i < end; ++i) {
+      if (points[i].z() < min_z) continue;
+      ++all;
+      in += kept[i];
+    }
+    return static_cast<double>(in) / static_cast<double>(std::max<std::size_t>(all, 1));
+  };
+  DonOptions by_don_only;
+  by_don_only.line_linearity = 1.0;
+  const DonResult plain = ComputeDon(points, by_don_only);
+  EXPECT_LT(kept_share(plain, ground_end, pole_end, 2.5f), 0.3);
+  EXPECT_EQ(plain.kept_as_line, 0u);
+
+  const DonResult with_lines = ComputeDon(points, {});
+  EXPECT_EQ(with_lines.magnitude, plain.magnitude);  // the rule changes what is kept, not |DoN|
+  EXPECT_GT(kept_share(with_lines, ground_end, pole_end, 2.5f), 0.95);
+  EXPECT_GT(with_lines.kept_as_line, 0u);
+  // The wire is a line too, but horizontal; the ground is a plane.
+  EXPECT_NEAR(kept_share(with_lines, pole_end, points.size(), 0.0f),
+              kept_share(plain, pole_end, points.size(), 0.0f), 1e-9);
+  EXPECT_NEAR(kept_share(with_lines, 0, ground_end, -1.0f), kept_share(plain, 0, ground_end, -1.0f),
+              1e-9);
+}
+
 TEST(Don, MatchesPclOnARealScan) {
   LANDMARKER_REQUIRE_DATA(scan, "semantickitti_seq07/velodyne/000000.bin");
   const auto points = test::Crop(test::ReadBinPoints(scan), 0, 12, -6, 6);

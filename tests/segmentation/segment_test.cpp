@@ -57,6 +57,27 @@ TEST(Segment, PoleOnGroundIsOneClusterWithItsGeometry) {
   ASSERT_EQ(result.don_magnitude.size(), map.size());
 }
 
+// A pole whose lowest 1.2 m the sensor never saw floats above the ground. A parked car next to
+// it, as tall as where the pole starts, explains the gap (foot_occluded); open ground does not.
+TEST(Segment, FloatingPoleFootIsOccludedOnlyNextToSomethingThatHidesIt) {
+  PointCloud open = PoleScene(0.0, 1.2);
+  PointCloud behind_car = open;
+  test::AddWall(behind_car.points, 0.0, -1.0, 3.0, 0.0, 1.4, 0.08, 0.01, 4);   // car's side
+  test::AddPlane(behind_car.points, 0.0, 1.6, -1.0, 3.0, 1.4, 0.08, 0.01, 5);   // and roof
+  for (const PointCloud* map : {&open, &behind_car}) {
+    const SegmentationResult result = Segment(*map, {});
+    const Cluster* pole = ClusterNear(result, -2, 1);
+    ASSERT_NE(pole, nullptr);
+    const ClusterGeometry& g = pole->geometry;
+    EXPECT_NEAR(g.base_gap, 1.2, 0.1);
+    const bool hidden = map == &behind_car;
+    EXPECT_EQ(g.foot_occluded, hidden);
+    EXPECT_FALSE(StandsOnGround(g, 0.5, 0.5));
+    EXPECT_EQ(StandsOnGround(g, 0.5, 2.0), hidden);
+    EXPECT_TRUE(StandsOnGround(g, 1.5, 0.0));
+  }
+}
+
 TEST(Segment, FragmentedPoleIsStitched) {
   // The pole is hidden between 1.2 m and 2.2 m (a van in front of it).
   const PointCloud map = PoleScene(1.2, 2.2);

@@ -36,6 +36,7 @@ int RunTrain(Invocation& invocation) {
   scan_source.min_height = config.detect.filter_min_height;
   scan_source.max_xy_extent = config.detect.filter_max_xy_extent;
   scan_source.max_base_gap = config.detect.filter_max_base_gap;
+  scan_source.max_hidden_base_gap = config.detect.filter_max_hidden_base_gap;
 
   std::vector<SampleSpec> test_specs;
   for (const std::string& text : invocation.All("--test")) test_specs.push_back(ParseSampleSpec(text));

@@ -104,6 +104,7 @@ struct ScanClusterSource {
   double min_height = 1.0;      ///< height above the local ground at least [m]
   double max_xy_extent = 10.0;  ///< horizontal extent at most [m]
   double max_base_gap = 1.5;    ///< lowest point at most this far above the ground [m]
+  double max_hidden_base_gap = 2.5;  ///< ... or this far when its foot may be hidden [m]
 };
 
 struct SampleSpec {

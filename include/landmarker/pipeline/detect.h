@@ -31,6 +31,8 @@ struct DetectOptions {
   double filter_max_xy_extent = 10.0;
   /// Forest candidates must start at most this far above the local ground [m].
   double filter_max_base_gap = 1.5;
+  /// ... or this far when something next to them may hide their foot [m].
+  double filter_max_hidden_base_gap = 2.5;
   /// A forest decision below this score becomes "none" [0-1].
   double min_score = 0.0;
 
@@ -45,6 +47,9 @@ struct DetectOptions {
             "forest candidates are at most this wide [m]", Bounds{0.0, 1000.0});
     v.Field("filter_max_base_gap", filter_max_base_gap,
             "forest candidates start at most this far above the ground [m]", Bounds{0.0, 100.0});
+    v.Field("filter_max_hidden_base_gap", filter_max_hidden_base_gap,
+            "... or this far when an object next to them may hide their foot [m]",
+            Bounds{0.0, 100.0});
     v.Field("min_score", min_score, "forest decisions below this score become none [0-1]",
             kUnit);
   }

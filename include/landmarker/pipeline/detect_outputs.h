@@ -26,7 +26,7 @@ inline const std::vector<std::string> kClusterCsvColumns = {
     "cluster_id", "class",      "score",      "num_points", "centroid_x", "centroid_y",
     "centroid_z", "height",     "diameter",   "extent_x",   "extent_y",   "extent_z",
     "xy_extent",  "verticality", "tilt_deg",  "linearity",  "base_x",     "base_y",
-    "base_z",     "base_gap",   "ground_found", "clutter", "status"};
+    "base_z",     "base_gap",   "ground_found", "foot_occluded", "clutter", "status"};
 
 /// The clusters.csv text of a detection.
 std::string ClusterCsv(const DetectionResult& result);

@@ -26,6 +26,8 @@ struct RuleOptions {
   double max_tilt_deg = 20.0;
   /// Largest gap between the cluster's lowest point and the local ground [m].
   double max_base_gap = 0.5;
+  /// Largest gap when something near the cluster may hide its foot (a parked car) [m].
+  double max_hidden_base_gap = 2.0;
   /// Largest clutter (map points 0.2-0.7 m around the cluster per cluster point) [ratio].
   double max_clutter = 2.0;
 
@@ -39,6 +41,9 @@ struct RuleOptions {
             Bounds{0.0, 90.0});
     v.Field("max_base_gap", max_base_gap,
             "largest gap between the cluster's lowest point and the ground [m]",
+            Bounds{0.0, 100.0});
+    v.Field("max_hidden_base_gap", max_hidden_base_gap,
+            "largest gap when an object next to it (a parked car) may hide its foot [m]",
             Bounds{0.0, 100.0});
     v.Field("max_clutter", max_clutter,
             "largest share of map points standing right around the cluster (per cluster point)",

@@ -73,6 +73,10 @@ struct ClusterGeometry {
   /// pole, large for the corner of a building or a post in a hedge. NaN for clusters wider
   /// than 2 m.
   double clutter = 0.0;
+  /// Something stands near the cluster (within 4 m, at the heights just below its lowest
+  /// point) that could hide its foot from the sensor: a parked car in front of a pole. Only
+  /// looked at when base_gap > 0.5 m; false otherwise.
+  bool foot_occluded = false;
   /// |z| of the principal axis: 1 = vertical.
   double verticality() const { return principal_axis.z(); }
 };
@@ -106,5 +110,9 @@ ClusterGeometry ComputeClusterGeometry(const std::vector<Eigen::Vector3f>& point
                                        const std::vector<std::uint32_t>& indices,
                                        const MapContext& context,
                                        const ClusterGeometryOptions& options = {});
+
+/// The base-gap half of "standing on the ground": the cluster starts at most `max_gap` above
+/// the local ground, or at most `max_hidden_gap` when its foot may be hidden (foot_occluded).
+bool StandsOnGround(const ClusterGeometry& geometry, double max_gap, double max_hidden_gap);
 
 }  // namespace landmarker

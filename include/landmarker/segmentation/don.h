@@ -2,7 +2,10 @@
 // Difference of Normals (Ioannou et al. 2012): DoN = (n_small - n_large) / 2 from normals at a
 // small and a large radius; |DoN| in [0, 1] is near 0 on surfaces that are flat at both scales
 // (ground, facades) and large on objects small compared with the large radius (poles, trunks,
-// signs). Points with |DoN| > threshold are kept.
+// signs). Points with |DoN| > threshold are kept, and so are points whose large neighbourhood is
+// a vertical line: the upper part of a free-standing thin pole is a line at both radii, a line
+// has no defined normal, and both normals then come out alike (|DoN| near 0) although the point
+// is exactly what the stage should keep.
 
 #include "landmarker/config/fields.h"
 
@@ -20,7 +23,10 @@ struct DonOptions {
       "points above threshold are kept (ground and facades go). radius_small ~ the objects'\n"
       "cross-section (0.1-0.3 m for poles), radius_large ~ 10x that. A lower threshold keeps\n"
       "more of poles seen from one side (single scans); a higher one removes more of cars\n"
-      "and bushes. 'consistent' orientation needs no viewpoint and is right for maps.";
+      "and bushes. 'consistent' orientation needs no viewpoint and is right for maps.\n"
+      "Points whose radius_large neighbourhood is a vertical line (linearity >= line_linearity,\n"
+      "axis within line_max_tilt_deg of vertical) are kept too: free-standing thin poles, whose\n"
+      "|DoN| is near 0 above the ground. line_linearity 1 turns this off.";
   /// Radius of the small-scale normals [m]: about the size of the objects to keep.
   double radius_small = 0.2;
   /// Radius of the large-scale normals [m]: about the size of the surfaces to remove; the DoN
@@ -36,6 +42,11 @@ struct DonOptions {
   std::vector<double> viewpoint = {0.0, 0.0, 0.0};
   /// Large-radius normals take boundary voxels whole by their centroid (see NormalOptions).
   bool approximate_large = true;
+  /// Also keep points whose radius_large neighbourhood has at least this linearity
+  /// ((l1 - l2) / l1) [0-1]; 1 keeps by |DoN| alone.
+  double line_linearity = 0.9;
+  /// ... and whose principal axis is within this angle of vertical [deg].
+  double line_max_tilt_deg = 15.0;
 
   void Visit(FieldVisitor& v) {
     v.Field("radius_small", radius_small,
@@ -56,6 +67,11 @@ struct DonOptions {
     v.Field("approximate_large", approximate_large,
             "large-radius normals: take voxels crossed by the sphere whole by their centroid "
             "(much faster, >99% of |DoN| within 0.05 of exact)");
+    v.Field("line_linearity", line_linearity,
+            "also keep points whose radius_large neighbourhood is a line this straight "
+            "((l1-l2)/l1) [0-1]; 1 = off", kUnit);
+    v.Field("line_max_tilt_deg", line_max_tilt_deg,
+            "... and whose line is within this angle of vertical [deg]", Bounds{0.0, 90.0});
   }
   std::vector<std::string> Check() {
     auto problems = CheckFields(*this);
@@ -67,7 +83,9 @@ struct DonOptions {
 struct DonResult {
   /// |DoN| per input point; 0 where either normal is undefined (as PCL sets it).
   std::vector<float> magnitude;
-  std::vector<std::uint32_t> kept;   ///< input positions with magnitude > threshold, ascending
+  /// Input positions with magnitude > threshold or on a vertical line, ascending.
+  std::vector<std::uint32_t> kept;
+  std::size_t kept_as_line = 0;      ///< of `kept`, those kept only for being on a vertical line
   double seconds_small = 0.0;        ///< time of the small-radius normals [s]
   double seconds_large = 0.0;        ///< time of the large-radius normals [s]
 };

@@ -31,4 +31,19 @@ struct NormalOptions {
 std::vector<Eigen::Vector3f> EstimateNormals(const std::vector<Eigen::Vector3f>& points,
                                              const NormalOptions& options = {});
 
+/// Normals plus the shape of the same neighbourhoods, for stages that must tell a line from a
+/// surface (a line has no defined normal).
+struct NormalsAndShape {
+  std::vector<Eigen::Vector3f> normals;
+  /// (l1 - l2) / l1 of the neighbourhood's covariance eigenvalues l1 >= l2 >= l3: 1 for points
+  /// on a line, 0 for a plane or a blob; 0 where the normal is undefined.
+  std::vector<float> linearity;
+  /// |z| of the unit principal axis (eigenvector of l1): 1 = vertical line; 0 where undefined.
+  std::vector<float> axis_vertical;
+};
+
+/// EstimateNormals with the neighbourhood shape; the normals are identical to EstimateNormals'.
+NormalsAndShape EstimateNormalsAndShape(const std::vector<Eigen::Vector3f>& points,
+                                        const NormalOptions& options = {});
+
 }  // namespace landmarker
