@@ -61,6 +61,10 @@ void FillAlong(cv::Mat& depth, int radius, bool vertical, const ProjectionOption
     for (int x = 0; x < depth.cols; ++x) {
       const float enclosing = std::max(a[x], b[x]);
       if (enclosing == kNoDepth) continue;
+      // A gap between scan lines lies within one surface, so the depths on both sides agree.
+      // Between two different surfaces (a sign board above, a car below) the pixel may well
+      // show what is behind them: filling it there cut the feet of far poles.
+      if (std::min(a[x], b[x]) < enclosing - DepthTolerance(enclosing, o)) continue;
       if (d[x] == kNoDepth || enclosing < d[x] - DepthTolerance(d[x], o)) d[x] = enclosing;
     }
   }

@@ -31,6 +31,11 @@ int OddKernel(double size, const ProjectionOptions& o) {
   return k | 1;
 }
 
+// Quantile of the vertical gaps between a landmark's rows of points that column closing bridges
+// (0.9: the scan-line gaps, not the rare larger holes; 0.5 bridged too little, 1.0 gained
+// only 0.002 mask IoU more on the simulated drive).
+constexpr float kRowGapQuantile = 0.9f;
+
 int PixelOf(float u) { return static_cast<int>(std::floor(u + 0.5f)); }
 
 // A rectangle of the image [x0, x0 + w) x [y0, y0 + h).
@@ -173,7 +178,12 @@ void ProcessLandmark(LandmarkFrame& lf, const LandmarkCloud& cloud, const Camera
   if (hull && o.hull_shape == "convex") {
     lf.mask = ConvexHullMask(uv, half, lf.roi.w, lf.roi.h);
   } else if (hull) {
-    lf.mask = FillHoles(SlabHull(uv, half, static_cast<float>(kernel), lf.roi.w, lf.roi.h));
+    // Scan lines project a fixed angle apart, often further than the kernel (set by the point
+    // spacing along a line): close the columns over the typical gap between rows of points.
+    const float row_gap =
+        std::min(VerticalRowGap(uv, kRowGapQuantile), static_cast<float>(o.max_kernel_px));
+    const BinaryMask slabs = SlabHull(uv, half, static_cast<float>(kernel), lf.roi.w, lf.roi.h);
+    lf.mask = FillHoles(CloseColumns(slabs, static_cast<int>(std::ceil(row_gap))));
   } else {
     BinaryMask marks(lf.roi.w, lf.roi.h);
     for (std::size_t n = 0; n < uv.size(); ++n) {

@@ -231,6 +231,43 @@ BinaryMask SlabHull(const std::vector<Eigen::Vector2f>& points, const std::vecto
   return mask;
 }
 
+float VerticalRowGap(const std::vector<Eigen::Vector2f>& points, float quantile) {
+  if (points.size() < 2) return 0.0f;
+  std::vector<std::pair<int, float>> by_column;  // (column, v)
+  by_column.reserve(points.size());
+  for (const auto& p : points) {
+    by_column.emplace_back(static_cast<int>(std::floor(p.x() + 0.5f)), p.y());
+  }
+  std::sort(by_column.begin(), by_column.end());
+  std::vector<float> gaps;
+  for (std::size_t i = 1; i < by_column.size(); ++i) {
+    if (by_column[i].first != by_column[i - 1].first) continue;
+    const float d = by_column[i].second - by_column[i - 1].second;
+    if (d >= 1.0f) gaps.push_back(d);
+  }
+  if (gaps.empty()) return 0.0f;
+  const float q = std::clamp(quantile, 0.0f, 1.0f);
+  const auto k = static_cast<std::size_t>(q * static_cast<float>(gaps.size() - 1));
+  std::nth_element(gaps.begin(), gaps.begin() + static_cast<std::ptrdiff_t>(k), gaps.end());
+  return gaps[k];
+}
+
+BinaryMask CloseColumns(const BinaryMask& mask, int max_gap) {
+  BinaryMask out = mask;
+  if (max_gap <= 0) return out;
+  for (int x = 0; x < mask.width; ++x) {
+    int last = -1;  // last set row in this column
+    for (int y = 0; y < mask.height; ++y) {
+      if (!mask.at(x, y)) continue;
+      if (last >= 0 && y - last - 1 <= max_gap) {
+        for (int f = last + 1; f < y; ++f) out.set(x, f);
+      }
+      last = y;
+    }
+  }
+  return out;
+}
+
 BinaryMask CloseMask(const BinaryMask& mask, int kernel) {
   if (kernel <= 1 || mask.pixels.empty()) return mask;
   kernel |= 1;

@@ -107,6 +107,34 @@ TEST(DepthBuffer, HoleFillingClosesScanLineGapsButKeepsSilhouettes) {
   EXPECT_FLOAT_EQ(b.at(15, 2), 30.0f);
 }
 
+TEST(DepthBuffer, HoleFillingKeepsAPoleSeenBetweenTwoDifferentSurfaces) {
+  // A far pole (depth 58, columns 14..16) seen between a sign board (56, rows 10..14) above
+  // and a car (31, rows 20..30) below, in front of a far background (90). Both sides are
+  // nearer than the pole, but they are two surfaces, not two scan lines of one: rows 15..19
+  // are the pole's (filling them with the sign's depth cut the feet of far poles).
+  DepthBuffer b;
+  b.width = 30;
+  b.height = 40;
+  b.depth.assign(30 * 40, 90.0f);
+  auto at = [&](int x, int y) -> float& { return b.depth[static_cast<std::size_t>(y) * 30 + x]; };
+  for (int y = 0; y < 40; ++y) {
+    for (int x = 14; x <= 16; ++x) at(x, y) = 58.0f;
+  }
+  for (int y = 10; y <= 14; ++y) {
+    for (int x = 8; x <= 22; ++x) at(x, y) = 56.0f;
+  }
+  for (int y = 20; y <= 30; ++y) {
+    for (int x = 0; x < 30; ++x) at(x, y) = 31.0f;
+  }
+  ProjectionOptions o;
+  FillDepthHoles(b, 6, o);
+  for (int y = 15; y <= 19; ++y) EXPECT_FLOAT_EQ(b.at(15, y), 58.0f) << y;
+  // A gap between two scan lines of the car is still filled.
+  at(5, 25) = 90.0f;
+  FillDepthHoles(b, 6, o);
+  EXPECT_FLOAT_EQ(b.at(5, 25), 31.0f);
+}
+
 TEST(DepthBuffer, SplatsShrinkWithDepthAndForeshortening) {
   ProjectionOptions o;
   o.splat_scale = 1.0;

@@ -141,6 +141,28 @@ TEST(LabelFrame, ConcaveHullBeatsConvexOnATree) {
             IouWithTruth(Label(w, Method("hull", "convex")), kTree) + 0.03);
 }
 
+TEST(LabelFrame, AFarPoleScannedInSparseLinesGetsOneMaskWithoutGaps) {
+  // One LiDAR pass, dense along each scan line (0.02 deg) but 0.5 deg between lines: at 30 m
+  // the lines project ~7 px apart, more than the hull's kernel (5 px, set by the point spacing,
+  // which the density estimate puts between the two). The mask must not fall apart into
+  // stripes (it did: mask IoU 0.3).
+  World w;
+  w.world.AddGround();
+  w.world.AddCylinder({30, 2, 0}, 0.15, 4.0, kFarPole);
+  w.world.Scan({0.0, 0.3, 1.73}, 1.5, 6.0, 0.02, -5, 5, 0.5, 60.0, w.map);
+  w.landmarks.landmarks = {MakeLandmark(kFarPole, "pole", {30, 2, 0}, 4.0, 0.3)};
+  const Labelled l = Label(w, Method("hull"));
+  const InstanceMask* pole = Find(l.labels, kFarPole);
+  ASSERT_NE(pole, nullptr);
+  for (int y = 0; y < pole->box.h; ++y) {
+    bool any = false;
+    for (int x = 0; x < pole->box.w; ++x) any = any || pole->mask.at(x, y);
+    EXPECT_TRUE(any) << "row " << pole->box.y + y << " of the pole's mask is empty";
+  }
+  // The ends lose up to half a line spacing each (nothing says how far the pole reaches).
+  EXPECT_GE(IouWithTruth(l, kFarPole), 0.7);
+}
+
 TEST(LabelFrame, AHiddenLandmarkGetsNoAnnotation) {
   // A wall between the camera and the pole, wider and taller than the pole's silhouette.
   const World w = MakeWorld({{{7.0, 0.2, 0.0}, {7.3, 2.0, 4.5}}});

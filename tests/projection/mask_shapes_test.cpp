@@ -111,6 +111,37 @@ TEST(MaskShapes, ClosingBridgesGapsSmallerThanTheKernel) {
   EXPECT_EQ(CloseMask(m, 1), m);
 }
 
+TEST(MaskShapes, VerticalRowGapIsTheSpacingOfScanLines) {
+  // Rows of points 4.5 px apart, dense along each row (a pole scanned by a spinning LiDAR),
+  // plus one larger hole: the 0.9 quantile is the line spacing, the maximum the hole.
+  std::vector<Eigen::Vector2f> pts;
+  for (float v = 0.0f; v < 80.0f; v += 4.5f) {
+    if (v > 41.0f && v < 50.0f) continue;  // a 13.5 px hole
+    for (float u = 10.0f; u < 15.0f; u += 0.25f) pts.emplace_back(u, v);
+  }
+  EXPECT_NEAR(VerticalRowGap(pts), 4.5f, 1e-3f);
+  EXPECT_NEAR(VerticalRowGap(pts, 1.0f), 13.5f, 1e-3f);
+  // Points on one row only: no vertical gaps.
+  EXPECT_EQ(VerticalRowGap({{1.0f, 3.0f}, {2.0f, 3.0f}, {3.0f, 3.0f}}), 0.0f);
+  EXPECT_EQ(VerticalRowGap({}), 0.0f);
+}
+
+TEST(MaskShapes, ColumnClosingBridgesShortVerticalGapsOnly) {
+  BinaryMask m(6, 30);
+  for (int y : {2, 6, 10, 22}) {
+    for (int x = 1; x < 4; ++x) m.set(x, y);
+  }
+  const BinaryMask closed = CloseColumns(m, 3);
+  for (int y = 2; y <= 10; ++y) EXPECT_TRUE(closed.at(2, y)) << y;
+  for (int y = 11; y < 22; ++y) EXPECT_FALSE(closed.at(2, y)) << y;  // 11 px: not bridged
+  EXPECT_FALSE(closed.at(0, 5));  // not widened
+  EXPECT_FALSE(closed.at(4, 5));
+  EXPECT_FALSE(closed.at(2, 1));  // nor lengthened
+  EXPECT_FALSE(closed.at(2, 23));
+  EXPECT_EQ(CloseColumns(m, 2), m);  // 3 px gaps need max_gap 3
+  EXPECT_EQ(CloseColumns(m, 0), m);
+}
+
 TEST(MaskShapes, FillHolesFillsEnclosedPixelsOnly) {
   BinaryMask ring(9, 9);
   for (int i = 1; i < 8; ++i) {

@@ -10,7 +10,10 @@
 //              ignored on both sides.
 //
 // usage: bench_label_accuracy --sim SIM_DIR --labels LABEL_DIR [--map MAP] [--match id|iou]
-//                             [--reach 0.15] [--seed 1] [--dump DIR]
+//                             [--reach 0.15] [--seed 1] [--dump DIR] [--worst N] [--edges 1]
+// --edges 1 adds, per size bin of the observed truth, where matched masks differ: signed edge
+// offsets, missed/extra pixels split into lateral ones and ones above/below our mask, and the
+// 1-D box IoU in x and y.
 //        bench_label_accuracy --labelled-map DRIVE OUT.pcd
 // The second form accumulates the drive's scans with their per-point labels (SemanticKITTI,
 // landmark id in the high 16 bits) into a map (first point per 5 cm voxel), so that labelling
@@ -91,6 +94,104 @@ void Print(const std::string& what, const MaskEvalTotals& t) {
               100.0 * t.unmatched_fraction(), t.recall_large(), t.truth_large_found, t.truth_large);
 }
 
+
+// Where matched masks differ (--edges): per pair of our mask and the observed truth of the same
+// landmark, the signed offsets (ours - truth, px) of the left/right edges in rows both cover and
+// of the top/bottom rows, and the split of the errors into lateral ones (rows both cover) and
+// vertical ones (rows only one side covers). Positive left offset = our left edge further right.
+struct EdgeStats {
+  int pairs = 0;
+  double left = 0, right = 0, top = 0, bottom = 0, iou_x = 0, iou_y = 0;
+  long long rows = 0;
+  long long fn_above = 0, fn_below = 0, fn_lateral = 0, fn_vertical = 0;
+  long long fp_lateral = 0, fp_vertical = 0, truth_px = 0;
+  double Percent(long long px) const { return 100.0 * static_cast<double>(px) / truth_px; }
+  void Print(const char* what) const {
+    if (!pairs) return;
+    std::printf("  edges %-14s %4d pairs: left %+.2f right %+.2f (px/row), top %+.2f bottom %+.2f "
+                "(rows); missed %.1f%% lateral + %.1f%% vertical (%.1f%% above, %.1f%% below), "
+                "extra %.1f%% lateral + %.1f%% vertical (of truth px); box 1-D IoU x %.3f y %.3f\n",
+                what, pairs, rows ? left / rows : 0, rows ? right / rows : 0, top / pairs,
+                bottom / pairs, Percent(fn_lateral), Percent(fn_vertical), Percent(fn_above),
+                Percent(fn_below), Percent(fp_lateral), Percent(fp_vertical), iou_x / pairs,
+                iou_y / pairs);
+  }
+};
+
+void AddEdges(const std::vector<EvalInstance>& ours, const std::vector<std::uint16_t>& truth,
+              const std::vector<std::uint8_t>& ignore, int w, int h, std::vector<EdgeStats>& bins,
+              const std::vector<int>& edges) {
+  for (const auto& e : ours) {
+    std::vector<int> tl(h, w), tr(h, -1), ol(h, w), orr(h, -1);
+    std::vector<int> trow(h, 0), orow(h, 0);
+    long long tp = 0;
+    std::vector<std::uint8_t> mine(static_cast<std::size_t>(w) * h, 0);
+    for (int y = 0; y < e.box.h; ++y) {
+      for (int x = 0; x < e.box.w; ++x) {
+        if (!e.mask.at(x, y)) continue;
+        const int ix = e.box.x + x, iy = e.box.y + y;
+        const std::size_t p = static_cast<std::size_t>(iy) * w + ix;
+        if (ignore[p]) continue;
+        mine[p] = 1;
+        ol[iy] = std::min(ol[iy], ix);
+        orr[iy] = std::max(orr[iy], ix);
+        ++orow[iy];
+      }
+    }
+    for (int y = 0; y < h; ++y) {
+      for (int x = 0; x < w; ++x) {
+        const std::size_t p = static_cast<std::size_t>(y) * w + x;
+        if (truth[p] != e.id || ignore[p]) continue;
+        ++tp;
+        tl[y] = std::min(tl[y], x);
+        tr[y] = std::max(tr[y], x);
+        ++trow[y];
+      }
+    }
+    if (tp == 0) continue;
+    std::size_t b = 0;
+    while (b + 2 < edges.size() && tp >= edges[b + 1]) ++b;
+    EdgeStats& s = bins[b];
+    ++s.pairs;
+    s.truth_px += tp;
+    int ttop = h, tbot = -1, otop = h, obot = -1;
+    for (int y = 0; y < h; ++y) {
+      if (trow[y]) { ttop = std::min(ttop, y); tbot = y; }
+      if (orow[y]) { otop = std::min(otop, y); obot = y; }
+      if (trow[y] && orow[y]) {
+        s.left += ol[y] - tl[y];
+        s.right += orr[y] - tr[y];
+        ++s.rows;
+      }
+    }
+    if (obot >= 0) {
+      s.top += otop - ttop;
+      s.bottom += obot - tbot;
+      int oleft = w, oright = -1, tleft = w, tright = -1;
+      for (int y = 0; y < h; ++y) {
+        if (orow[y]) { oleft = std::min(oleft, ol[y]); oright = std::max(oright, orr[y]); }
+        if (trow[y]) { tleft = std::min(tleft, tl[y]); tright = std::max(tright, tr[y]); }
+      }
+      const auto iou1 = [](int a0, int a1, int b0, int b1) {
+        const int inter = std::max(0, std::min(a1, b1) - std::max(a0, b0) + 1);
+        return static_cast<double>(inter) / (std::max(a1, b1) - std::min(a0, b0) + 1);
+      };
+      s.iou_x += iou1(oleft, oright, tleft, tright);
+      s.iou_y += iou1(otop, obot, ttop, tbot);
+    }
+    for (int y = 0; y < h; ++y) {
+      for (int x = 0; x < w; ++x) {
+        const std::size_t p = static_cast<std::size_t>(y) * w + x;
+        const bool t = truth[p] == e.id && !ignore[p];
+        if (t && !mine[p]) (orow[y] ? s.fn_lateral : s.fn_vertical)++;
+        if (t && !mine[p] && !orow[y] && (obot < 0 || y < otop)) ++s.fn_above;
+        if (t && !mine[p] && !orow[y] && obot >= 0 && y > obot) ++s.fn_below;
+        if (!t && mine[p]) (trow[y] ? s.fp_lateral : s.fp_vertical)++;
+      }
+    }
+  }
+}
+
 }  // namespace
 
 int MakeLabelledMap(const fs::path& drive_path, const fs::path& out) {
@@ -132,6 +233,9 @@ int main(int argc, char** argv) {
   double reach = 0.15;
   std::int64_t seed = 1;
   int worst = 0;  // print this many matched pairs with the lowest observed mask IoU
+  bool show_edges = false;
+  const std::vector<int> edge_bins = {0, 200, 800, 1 << 30};
+  std::vector<EdgeStats> edge_stats(edge_bins.size() - 1);
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string key = argv[i], value = argv[i + 1];
     if (key == "--sim") sim_dir = value;
@@ -142,6 +246,7 @@ int main(int argc, char** argv) {
     if (key == "--seed") seed = std::stoll(value);
     if (key == "--dump") dump_dir = value;
     if (key == "--worst") worst = std::stoi(value);
+    if (key == "--edges") show_edges = value == "1";
   }
   if (sim_dir.empty() || labels_dir.empty()) {
     std::fprintf(stderr, "usage: bench_label_accuracy --sim DIR --labels DIR [--map MAP] [--match id|iou]\n");
@@ -231,6 +336,7 @@ int main(int argc, char** argv) {
         }
         cam_observed.Add(EvaluateInstances(ours, truth, w, h, observed_ids, ignore, options, &observed_pairs));
         pair_where.resize(observed_pairs.size(), fmt::format("{} {}", camera, im.frame));
+        if (show_edges) AddEdges(ours, truth, ignore, w, h, edge_stats, edge_bins);
         if (!dump_dir.empty()) {
           // Diagnostic: observed truth green, ignored truth grey, ours red (yellow = both).
           cv::Mat img(h, w, CV_8UC3, cv::Scalar(0, 0, 0));
@@ -274,6 +380,11 @@ int main(int argc, char** argv) {
         }
         if (n) std::printf("  observed truth %5d..%-5d px: %4d pairs, mask IoU %.3f, box IoU %.3f\n", edges[b],
                            edges[b + 1] - 1, n, mask / n, box / n);
+      }
+      if (show_edges) {
+        edge_stats[0].Print("<200 px");
+        edge_stats[1].Print("200..799 px");
+        edge_stats[2].Print(">=800 px");
       }
       std::vector<std::size_t> order(observed_pairs.size());
       for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;

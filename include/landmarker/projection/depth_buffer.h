@@ -76,9 +76,10 @@ inline float DepthTolerance(float depth, const ProjectionOptions& o) {
 }
 
 /// Fills gaps between scan lines: a pixel that has something nearer (beyond the tolerance)
-/// within `radius` px both above and below it takes the farther of the two nearest depths; then
-/// the same left/right. Silhouettes stay where they are (a pixel beside an object has nearer
-/// pixels on one side only).
+/// within `radius` px both above and below it takes the farther of the two nearest depths, if
+/// the two agree within the tolerance (one surface); then the same left/right. Silhouettes stay
+/// where they are (a pixel beside an object has nearer pixels on one side only), and so does a
+/// pixel between two different surfaces (a thin pole seen between a sign above and a car below).
 void FillDepthHoles(DepthBuffer& buffer, int radius, const ProjectionOptions& options);
 
 /// Renders the depth buffer of `map` for `view` (parallel over cells with one buffer per thread,

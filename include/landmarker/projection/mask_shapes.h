@@ -42,6 +42,17 @@ BinaryMask ConvexHullMask(const std::vector<Eigen::Vector2f>& points,
 BinaryMask SlabHull(const std::vector<Eigen::Vector2f>& points, const std::vector<float>& half_sides,
                     float gap, int width, int height);
 
+/// The typical vertical gap between the rows of a LiDAR landmark's projected points [px]: in
+/// columns one pixel wide, the gaps between vertically consecutive points (of at least one
+/// pixel), and of those the `quantile`. Scan lines are a fixed angle apart, so they project
+/// a few pixels apart whatever the distance, more than the point spacing along a line that
+/// sets the other kernels. 0 when there are no such gaps.
+float VerticalRowGap(const std::vector<Eigen::Vector2f>& points, float quantile = 0.9f);
+
+/// Vertical closing: in every column, unset runs of at most `max_gap` px between two set pixels
+/// are set. Bridges the gaps between scan lines without widening the mask.
+BinaryMask CloseColumns(const BinaryMask& mask, int max_gap);
+
 /// Morphological closing with a disc of diameter `kernel` px (odd; 1 = no change). Pixels near
 /// the mask's own border behave as if the mask continued beyond it.
 BinaryMask CloseMask(const BinaryMask& mask, int kernel);
