@@ -246,7 +246,7 @@ Drive OpenKittiRaw(const fs::path& input, const DatasetOptions& dataset, const P
       continue;
     }
     if (!fixes.count(index)) {
-      skipped.push_back({drive.lidar.name, index, "no OXTS file"});
+      skipped.push_back({drive.lidar.name, index, "no OXTS file in oxts/data"});
       continue;
     }
     if (const auto it = label_files.find(index); it != label_files.end())
@@ -258,7 +258,7 @@ Drive OpenKittiRaw(const fs::path& input, const DatasetOptions& dataset, const P
   for (std::size_t i = 0; i < stamps.size(); ++i) {
     const int index = static_cast<int>(i);
     if (range.Contains(index) && !scan_files.count(index)) {
-      skipped.push_back({drive.lidar.name, index, "no scan file"});
+      skipped.push_back({drive.lidar.name, index, "no scan file in velodyne_points/data"});
     }
   }
 
@@ -275,9 +275,9 @@ Drive OpenKittiRaw(const fs::path& input, const DatasetOptions& dataset, const P
       if (!range.Contains(index)) continue;
       const auto it = files.find(index);
       if (it == files.end()) {
-        skipped.push_back({model.name, index, "no image file"});
+        skipped.push_back({model.name, index, fmt::format("no image file in {}/data", model.name)});
       } else if (!fixes.count(index)) {
-        skipped.push_back({model.name, index, "no OXTS file"});
+        skipped.push_back({model.name, index, "no OXTS file in oxts/data"});
       } else {
         camera.frames.push_back({index, it->second, image_stamps[i]});
       }

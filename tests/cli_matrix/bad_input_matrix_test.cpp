@@ -260,8 +260,9 @@ TEST_F(LabelMatrix, MissingImageIsSkippedAndReported) {
   EXPECT_FALSE(r.timed_out);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("image_02 frame 1"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("no image file"), std::string::npos) << r.err;
-  EXPECT_NE(Slurp(out / "run_summary.json").find("no image file"), std::string::npos);
+  // The message names the folder the image is missing from.
+  EXPECT_NE(r.err.find("no image file in image_02/data"), std::string::npos) << r.err;
+  EXPECT_NE(Slurp(out / "run_summary.json").find("no image file in image_02/data"), std::string::npos);
   EXPECT_NE(r.out.find("\"frames_skipped\":1"), std::string::npos) << r.out;
 }
 

@@ -95,7 +95,7 @@ TEST(KittiRaw, UsableFramesAreThoseWithScansAndOxts) {
   EXPECT_TRUE(Skipped(drive, "image_03", 107, "no image file"));
   const auto summary = SummarizeSkipped(drive.skipped);
   EXPECT_NE(std::find(summary.begin(), summary.end(),
-                      "velodyne_points frames 5, 25, 45, 65, 85 (5): no OXTS file"),
+                      "velodyne_points frames 5, 25, 45, 65, 85 (5): no OXTS file in oxts/data"),
             summary.end());
   ASSERT_EQ(drive.cameras.size(), 4u);
   for (const auto& camera : drive.cameras) {

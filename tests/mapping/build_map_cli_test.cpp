@@ -36,8 +36,8 @@ TEST(BuildMapCli, WritesMapJsonAndConfig) {
   ASSERT_TRUE(map.has_intensity());
   for (std::uint32_t s : map.source) ASSERT_TRUE(s == 3 || s == 4) << s;
   // Frames 5 (no OXTS) and 6 (no scan) are reported, on stderr and in map.json.
-  EXPECT_NE(r.err.find("velodyne_points frame 5 (1): no OXTS file"), std::string::npos) << r.err;
-  EXPECT_EQ(j["skipped"][0], "velodyne_points frame 5 (1): no OXTS file");
+  EXPECT_NE(r.err.find("velodyne_points frame 5 (1): no OXTS file in oxts/data"), std::string::npos) << r.err;
+  EXPECT_EQ(j["skipped"][0], "velodyne_points frame 5 (1): no OXTS file in oxts/data");
 }
 
 TEST(BuildMapCli, BadInputsExitWithTwo) {
