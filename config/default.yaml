@@ -220,6 +220,8 @@ geometry:
   ring_percentile: 30.0
   # slice height for the base point and the cross-section diameter [m]
   slice_height: 0.25
+  # an object within this distance rising to where a floating cluster starts may hide its foot [m]
+  occluder_radius: 8.0
 
 # the rule pole detector (detect --method rules): tall, thin, vertical, standing free on
 # the ground. min_height: the paper uses 3 m on campus maps seen from many positions, but

@@ -14,7 +14,7 @@ constexpr double kClutterMaxWidth = 2.0;       // wider clusters get no clutter 
 constexpr double kClutterRing[2] = {0.2, 0.7};  // ring outside the cluster's radius [m]
 constexpr double kClutterAboveGround = 0.5;    // ignore the ground and curbs [m]
 constexpr double kOccluderMinGap = 0.5;          // smaller gaps need no explanation [m]
-constexpr double kOccluderRing[2] = {0.3, 4.0};  // where an occluder may stand, outside the radius [m]
+constexpr double kOccluderClearance = 0.3;       // an occluder stands outside the radius + this [m]
 constexpr double kOccluderBand = 0.5;            // it reaches up to the cluster's lowest point [m]
 constexpr double kOccluderAboveGround = 0.3;     // and is not the ground or a curb [m]
 constexpr std::size_t kOccluderMinPoints = 10;
@@ -244,8 +244,8 @@ ClusterGeometry ComputeClusterGeometry(const std::vector<Eigen::Vector3f>& point
     const double z1 = g.z_min;
     const double z0 = std::max(z1 - kOccluderBand, g.ground_z + kOccluderAboveGround);
     const double radius = 0.5 * g.xy_extent;
-    g.foot_occluded = z1 > z0 && context.CountInRing(g.centroid.head<2>(), radius + kOccluderRing[0],
-                                                     radius + kOccluderRing[1], z0, z1) >=
+    g.foot_occluded = z1 > z0 && context.CountInRing(g.centroid.head<2>(), radius + kOccluderClearance,
+                                                     radius + options.occluder_radius, z0, z1) >=
                                      kOccluderMinPoints;
   }
   return g;

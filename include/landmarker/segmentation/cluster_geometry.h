@@ -30,6 +30,9 @@ struct ClusterGeometryOptions {
   double ring_percentile = 30.0;
   /// Height of the horizontal slices used for the base and the diameter [m].
   double slice_height = 0.25;
+  /// An object this far around a floating cluster (outside its radius) that rises to where the
+  /// cluster starts may hide its foot (foot_occluded) [m].
+  double occluder_radius = 8.0;
 
   void Visit(FieldVisitor& v) {
     v.Field("ground_cell", ground_cell, "cell edge of the local ground grid [m]",
@@ -46,6 +49,9 @@ struct ClusterGeometryOptions {
     v.Field("slice_height", slice_height,
             "slice height for the base point and the cross-section diameter [m]",
             Bounds{0.01, 10.0});
+    v.Field("occluder_radius", occluder_radius,
+            "an object within this distance rising to where a floating cluster starts may hide "
+            "its foot [m]", Bounds{0.5, 50.0});
   }
 };
 
@@ -73,7 +79,7 @@ struct ClusterGeometry {
   /// pole, large for the corner of a building or a post in a hedge. NaN for clusters wider
   /// than 2 m.
   double clutter = 0.0;
-  /// Something stands near the cluster (within 4 m, at the heights just below its lowest
+  /// Something stands near the cluster (within occluder_radius, at the heights just below its lowest
   /// point) that could hide its foot from the sensor: a parked car in front of a pole. Only
   /// looked at when base_gap > 0.5 m; false otherwise.
   bool foot_occluded = false;
