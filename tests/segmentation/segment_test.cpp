@@ -60,7 +60,11 @@ TEST(Segment, PoleOnGroundIsOneClusterWithItsGeometry) {
 // A pole whose lowest 1.2 m the sensor never saw floats above the ground. A parked car next to
 // it, as tall as where the pole starts, explains the gap (foot_occluded); open ground does not.
 TEST(Segment, FloatingPoleFootIsOccludedOnlyNextToSomethingThatHidesIt) {
-  PointCloud open = PoleScene(0.0, 1.2);
+  // Open ground: nothing within geometry.occluder_radius (8 m) of the pole but the ground (the
+  // street-corner wall of PoleScene would count as an occluder).
+  PointCloud open;
+  test::AddPlane(open.points, -12, 12, -12, 12, 0.0, 0.08, 0.01, 1);
+  test::AddCylinder(open.points, -2, 1, 0.1, 1.2, 5.0, 0.05, 16, 0.003, 3);
   PointCloud behind_car = open;
   test::AddWall(behind_car.points, 0.0, -1.0, 3.0, 0.0, 1.4, 0.08, 0.01, 4);   // car's side
   test::AddPlane(behind_car.points, 0.0, 1.6, -1.0, 3.0, 1.4, 0.08, 0.01, 5);   // and roof
