@@ -191,7 +191,8 @@ columns:
 
 # stitching of vertically fragmented clusters (a pole cut by an occluding car): two
 # near-vertical fragments whose facing ends are within max_xy_distance in xy and
-# max_gap in z are joined. Raise max_gap for maps with long occlusions.
+# max_gap in z are joined; with any_shape_above the upper one may be wider (a sign
+# board or a crown over its shaft). Raise max_gap for maps with long occlusions.
 stitching:
   # join vertically fragmented clusters
   enabled: true
@@ -203,6 +204,8 @@ stitching:
   max_tilt_deg: 20.0
   # smallest fragment considered for stitching [points]
   min_fragment_points: 10
+  # a near-vertical fragment also joins a wider one above it (a shaft under its sign board, a trunk under its crown)
+  any_shape_above: true
 
 # per-cluster geometry: the local ground is a low percentile of the map's z in a ring
 # around the cluster's base (the DoN step removed the ground under it). Lower the

@@ -84,7 +84,7 @@ std::vector<std::vector<std::uint32_t>> StitchClusters(
   };
   std::vector<std::pair<std::uint64_t, std::uint32_t>> bottoms;
   for (std::size_t c = 0; c < clusters.size(); ++c) {
-    if (!clusters[c].empty() && fragments[c].vertical) {
+    if (!clusters[c].empty() && (fragments[c].vertical || options.any_shape_above)) {
       bottoms.emplace_back(key_of(cell_of(fragments[c].bottom)), static_cast<std::uint32_t>(c));
     }
   }
