@@ -247,7 +247,7 @@ rules:
   # largest gap when an object next to it (a parked car) may hide its foot [m]
   max_hidden_base_gap: 2.0
   # largest share of map points standing right around the cluster (per cluster point)
-  max_clutter: 2.0
+  max_clutter: 6.0
 
 # landmark detection: the method, the model, and the filter that picks the clusters the
 # forest classifies (the filter should be loose: the forest decides).

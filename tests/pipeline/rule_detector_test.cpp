@@ -30,8 +30,10 @@ TEST(RuleDetector, AcceptsAStandingPoleAndRejectsEachBrokenRule) {
   g.tilt_deg = 30.0;
   EXPECT_FALSE(IsRulePole(g, rules));
   g = StandingPole();
-  g.clutter = 5.0;
+  g.clutter = rules.max_clutter + 1.0;  // a post in a hedge, the edge of a building
   EXPECT_FALSE(IsRulePole(g, rules));
+  g.clutter = 0.5 * rules.max_clutter;  // a parked car or a fence beside it
+  EXPECT_TRUE(IsRulePole(g, rules));
 }
 
 // A pole behind a parked car starts where the car's roof hid it: accepted up to

@@ -29,7 +29,9 @@ struct RuleOptions {
   /// Largest gap when something near the cluster may hide its foot (a parked car) [m].
   double max_hidden_base_gap = 2.0;
   /// Largest clutter (map points 0.2-0.7 m around the cluster per cluster point) [ratio].
-  double max_clutter = 2.0;
+  /// 6 was chosen on the simulated training drives 2-5: 2 missed 5 of their 70 poles that 6
+  /// finds at the same precision; 6-12 give the same figures there.
+  double max_clutter = 6.0;
 
   void Visit(FieldVisitor& v) {
     v.Field("min_height", min_height, "smallest height above the local ground [m]",
