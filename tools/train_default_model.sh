@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Reproduces the shipped classifier config/models/default.yml.gz and its report
-# config/models/default_report.txt from: eight simulated drives (seeds 2-9, 100 frames, HDL-64E
-# density; every 4th scan and the accumulated map of each drive, since detect runs on maps), the
-# DALES objects and the SemanticKITTI seq 07 scans of the real data folder (each used only when
-# present). Deterministic: the same inputs give the same model.
+# config/models/default_report.txt from: twelve simulated drives (seeds 2-9 and 12-15, 100
+# frames, HDL-64E density; every 4th scan and the accumulated map of each drive, since detect
+# runs on maps), the DALES objects and the SemanticKITTI seq 07 scans of the real data folder
+# (each used only when present). Deterministic: the same inputs give the same model.
 # usage: tools/train_default_model.sh [BUILD_DIR]   (real data: $LANDMARKER_DATA or ../shared/data)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -14,7 +14,8 @@ SIM_DIR="$BUILD_DIR/default_model_drives"
 [[ -x "$LM" ]] || { echo "build first: $LM not found" >&2; exit 2; }
 
 samples=()
-for seed in 2 3 4 5 6 7 8 9; do
+# Seeds 1, 10 and 11 are left out: they are the held-out test drives of the README.
+for seed in 2 3 4 5 6 7 8 9 12 13 14 15; do
   drive="$SIM_DIR/sim$seed"
   if [[ ! -d "$drive" ]]; then
     "$LM" simulate --output "$drive" --seed "$seed" --frames 100 --quiet --progress none \
