@@ -17,7 +17,8 @@ struct TwoFragments {
   std::vector<std::vector<std::uint32_t>> clusters;
 };
 
-TwoFragments Fragments(const std::vector<Eigen::Vector3f>& lower, const std::vector<Eigen::Vector3f>& upper) {
+TwoFragments Fragments(const std::vector<Eigen::Vector3f>& lower,
+                       const std::vector<Eigen::Vector3f>& upper) {
   TwoFragments f;
   f.points = lower;
   f.points.insert(f.points.end(), upper.begin(), upper.end());
@@ -45,8 +46,8 @@ std::vector<Eigen::Vector3f> Board(double width, double height, double ahead, do
       board.emplace_back(x, ahead, z_centre + z);
     }
   }
-  test::AddCylinder(board, 0.0, 0.0, 0.04, z_centre - 0.5 * height, z_centre + 0.5 * height, 0.05, 8,
-                    0.003, 2);
+  test::AddCylinder(board, 0.0, 0.0, 0.04, z_centre - 0.5 * height, z_centre + 0.5 * height, 0.05,
+                    8, 0.003, 2);
   return board;
 }
 
@@ -67,7 +68,9 @@ TEST(Stitching, ShaftJoinsTheSignBoardAboveIt) {
 TEST(Stitching, WideFragmentAboveMustStartOverTheShaft) {
   std::vector<Eigen::Vector3f> aside = Board(0.9, 0.6, 0.05, 1.9);
   for (auto& p : aside) p.x() += 1.0f;
-  EXPECT_EQ(StitchClusters(Fragments(Shaft(), aside).points, Fragments(Shaft(), aside).clusters).size(), 2u);
+  EXPECT_EQ(
+      StitchClusters(Fragments(Shaft(), aside).points, Fragments(Shaft(), aside).clusters).size(),
+      2u);
 
   const TwoFragments high = Fragments(Shaft(), Board(0.9, 0.6, 0.05, 3.2));  // gap 1.9 m > 1.5 m
   EXPECT_EQ(StitchClusters(high.points, high.clusters).size(), 2u);

@@ -4,7 +4,8 @@
 // simulated and a real source for the same class are what keeps a model trained on one from
 // working on the other.
 //   build/bench_sample_stats KIND:PATH...
-//   e.g. build/bench_sample_stats scans:../shared/data/semantickitti_seq07 sim:build/default_model_drives/sim2@10
+//   e.g. build/bench_sample_stats scans:../shared/data/semantickitti_seq07
+//        sim:build/default_model_drives/sim2@10
 // Plain main(); run on demand, never in CI.
 #include "landmarker/classify/training_samples.h"
 #include "landmarker/core/error.h"
@@ -28,9 +29,9 @@ using namespace landmarker;
 namespace {
 
 // Feature columns, in print order.
-constexpr const char* kColumns[] = {"points", "height", "ext_major", "ext_minor", "width_0_1m",
-                                    "width_1_2m", "tilt_deg", "linearity", "planarity",
-                                    "scattering", "axis_wander"};
+constexpr const char* kColumns[] = {"points",     "height",     "ext_major",  "ext_minor",
+                                    "width_0_1m", "width_1_2m", "tilt_deg",   "linearity",
+                                    "planarity",  "scattering", "axis_wander"};
 constexpr int kColumnCount = sizeof(kColumns) / sizeof(kColumns[0]);
 
 std::array<double, kColumnCount> Describe(const PointCloud& cloud) {
@@ -40,8 +41,16 @@ std::array<double, kColumnCount> Describe(const PointCloud& cloud) {
   }
   const ShapeFeatures s = ComputeShapeFeatures(points);
   const EigenFeatures e = ComputeEigenFeatures(points);
-  return {static_cast<double>(points.size()), s.height, s.extent_major, s.extent_minor,
-          s.width_0_1m, s.width_1_2m, s.verticality, e.linearity, e.planarity, e.scattering,
+  return {static_cast<double>(points.size()),
+          s.height,
+          s.extent_major,
+          s.extent_minor,
+          s.width_0_1m,
+          s.width_1_2m,
+          s.verticality,
+          e.linearity,
+          e.planarity,
+          e.scattering,
           s.axis_wander};
 }
 
@@ -56,7 +65,8 @@ double Median(std::vector<double> v) {
 
 int main(int argc, char** argv) {
   if (argc < 2 || std::string(argv[1]) == "--help") {
-    std::fprintf(stderr, "usage: bench_sample_stats KIND:PATH...  (kinds as in landmarker train --help)\n");
+    std::fprintf(stderr,
+                 "usage: bench_sample_stats KIND:PATH...  (kinds as in landmarker train --help)\n");
     return argc < 2 ? 2 : 0;
   }
   SetLogLevel(LogLevel::kWarn);
@@ -66,12 +76,14 @@ int main(int argc, char** argv) {
     std::printf("\n");
     for (int a = 1; a < argc; ++a) {
       const SampleSpec spec = ParseSampleSpec(argv[a]);
-      const std::vector<LabelledObject> objects = LoadSamples(spec, SampleOptions{}, ScanClusterSource{});
+      const std::vector<LabelledObject> objects =
+          LoadSamples(spec, SampleOptions{}, ScanClusterSource{});
       std::map<std::string, std::array<std::vector<double>, kColumnCount>> by_class;
       for (const auto& o : objects) {
         const auto row = Describe(o.cloud);
         auto& columns = by_class[o.class_name];
-        for (int c = 0; c < kColumnCount; ++c) columns[static_cast<std::size_t>(c)].push_back(row[static_cast<std::size_t>(c)]);
+        for (int c = 0; c < kColumnCount; ++c)
+          columns[static_cast<std::size_t>(c)].push_back(row[static_cast<std::size_t>(c)]);
       }
       for (const auto& [name, columns] : by_class) {
         std::printf("%-52s %-6s %5zu", argv[a], name.c_str(), columns[0].size());

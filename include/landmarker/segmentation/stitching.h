@@ -1,7 +1,8 @@
 #pragma once
 // Stitching of vertically fragmented clusters (a pole cut by an occluding car, a trunk whose
 // middle the DoN threshold removed): two near-vertical clusters stacked in xy with a small gap in
-// z become one; with `any_shape_above`, the upper one may also be a sign board or a crown. Candidate pairs come from a 2-D grid (no all-pairs test); merging is transitive.
+// z become one; with `any_shape_above`, the upper one may also be a sign board or a crown.
+// Candidate pairs come from a 2-D grid (no all-pairs test); merging is transitive.
 
 #include "landmarker/config/fields.h"
 
@@ -48,7 +49,8 @@ struct StitchingOptions {
     v.Field("min_fragment_points", min_fragment_points,
             "smallest fragment considered for stitching [points]", Bounds{1, 1e9});
     v.Field("any_shape_above", any_shape_above,
-            "a near-vertical fragment also joins a wider one above it (a shaft under its sign board, a trunk under its crown)");
+            "a near-vertical fragment also joins a wider one above it (a shaft under its sign "
+            "board, a trunk under its crown)");
   }
 };
 
