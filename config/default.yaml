@@ -324,6 +324,8 @@ sim:
     min_range: 0.9
     # Gaussian noise of the reflectance, sigma
     reflectance_noise: 0.02
+    # mean depth a beam enters crowns and bushes before it returns (exponentially distributed; beams that leave the foliage go on to what lies behind); 0 = a solid surface [m]
+    foliage_depth: 0.5
   # ray-traced rectified cameras with KITTI's calibration
   cameras:
     # render the colour cameras image_02/03 with instance masks and COCO ground truth

@@ -61,6 +61,8 @@ clutter:
   bushes: 30
   # chance that a gap between buildings is closed by a fence
   fence_probability: 0.7
+  # chance that a tuft of weeds or grass grows at the foot of a pole or tree
+  foot_weeds: 0.6
 
 # pole-like landmarks by kind (ground truth class 'pole')
 poles:

@@ -4,6 +4,7 @@
 #include "shading.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace landmarker::sim {
@@ -14,6 +15,38 @@ struct Return {
   std::uint32_t label = 0;
   std::uint8_t kind = 0;  // 0 none, 1 return, 2 dropped, 3 outlier
 };
+
+// Foliage is a volume, not a skin: a beam that enters a crown or a bush returns from a leaf
+// `depth` further in, unless wood (trunk, branches) or anything else stops it first; where the
+// depth runs out in a gap between lobes or past the far side, the beam goes on to what lies
+// behind. Every shape containing the leaf was entered on the way, so only those are tested.
+RayHit EnterFoliage(const SimScene& scene, const Ray& ray, const RayHit& entry, double depth,
+                    double max_range) {
+  constexpr double kStep = 1e-5;  // [m] past a crossing, so that the next cast finds the next one
+  const double t_leaf = entry.t + depth;
+  std::array<int, 8> crossed{};
+  std::size_t n = 0;
+  crossed[n++] = entry.shape;
+  double t = entry.t;
+  for (int guard = 0; guard < 16; ++guard) {
+    const RayHit next = scene.Cast(ray, t + kStep, t_leaf);
+    if (!next.hit()) break;
+    if (scene.SurfaceOf(next.shape).pattern != Pattern::kLeaves) return next;
+    if (n < crossed.size() &&
+        std::find(crossed.begin(), crossed.begin() + n, next.shape) == crossed.begin() + n) {
+      crossed[n++] = next.shape;
+    }
+    t = next.t;
+  }
+  const Eigen::Vector3d leaf = ray.origin + t_leaf * ray.direction;
+  for (std::size_t i = 0; i < n; ++i) {
+    const int shape = crossed[i];
+    if (SignedDistance(scene.shapes[static_cast<std::size_t>(shape)], leaf) < 0) {
+      return {t_leaf, shape};
+    }
+  }
+  return scene.Cast(ray, t_leaf, max_range);
+}
 
 }  // namespace
 
@@ -51,6 +84,9 @@ LidarScan SimulateScan(const SimScene& scene, const DriveTrajectory& trajectory,
     const double azimuth = M_PI - 2.0 * M_PI * f;
     const Eigen::Isometry3d world_from_velo = trajectory.WorldFromImu(t) * imu_from_velo;
     RandomStream rng(noise_seed ^ Mix64(static_cast<std::uint64_t>(j) + 1));
+    // A stream of its own, so that the other noise stays as it is whatever the foliage does.
+    RandomStream foliage_rng(noise_seed ^
+                             Mix64((static_cast<std::uint64_t>(j) + 1) ^ (1ull << 40)));
     const double ca = std::cos(azimuth), sa = std::sin(azimuth);
     for (std::size_t b = 0; b < 64; ++b) {
       Return& out = returns[static_cast<std::size_t>(j) * 64 + b];
@@ -58,10 +94,16 @@ LidarScan SimulateScan(const SimScene& scene, const DriveTrajectory& trajectory,
       Ray ray;
       ray.origin = world_from_velo.translation();
       ray.direction = world_from_velo.linear() * dir_velo;
-      const RayHit hit = scene.Cast(ray, 0.0, options.max_range);
+      RayHit hit = scene.Cast(ray, 0.0, options.max_range);
       // Draw every random number for every beam so that one beam's fate never shifts another's.
       const double u_outlier = rng.Uniform(), u_drop = rng.Uniform(), noise = rng.Normal();
       const double refl_noise = rng.Normal(), u_range = rng.Uniform();
+      const double u_depth = foliage_rng.Uniform();
+      if (hit.hit() && options.foliage_depth > 0 &&
+          scene.SurfaceOf(hit.shape).pattern == Pattern::kLeaves) {
+        hit = EnterFoliage(scene, ray, hit, -options.foliage_depth * std::log(1.0 - u_depth),
+                           options.max_range);
+      }
       if (u_outlier < options.outlier_rate) {
         const double limit = hit.hit() ? hit.t : 40.0;
         const double r = options.min_range + u_range * std::max(0.0, limit - options.min_range);

@@ -113,5 +113,6 @@ void AddTrees(SceneBuilder& builder);
 void AddPoles(SceneBuilder& builder);
 void AddCars(SceneBuilder& builder);
 void AddBushes(SceneBuilder& builder);
+void AddFootWeeds(SceneBuilder& builder);
 
 }  // namespace landmarker::sim

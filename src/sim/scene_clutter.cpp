@@ -1,5 +1,6 @@
-// Parked cars along both kerbs (body, cabin, wheels) and bushes (unions of ellipsoids) in front
-// yards and on the sidewalk edge: the clutter that occludes and touches the landmarks.
+// Parked cars along both kerbs (body, cabin, wheels), bushes (unions of ellipsoids) in front
+// yards and on the sidewalk edge, and weeds at the feet of poles and trees: the clutter that
+// occludes and touches the landmarks.
 #include "scene_builder.h"
 
 #include <Eigen/Geometry>
@@ -100,6 +101,33 @@ void AddBushes(SceneBuilder& b) {
     }
     b.Occupy(xy, radius);
     ++placed;
+  }
+}
+
+// Real poles and trees rarely rise from bare ground: grass, weeds and litter widen their foot in
+// a scan. 1-3 low, leafy blobs right at the axis, not part of the landmark.
+void AddFootWeeds(SceneBuilder& b) {
+  const double chance = b.scene.options.clutter.foot_weeds;
+  for (std::size_t i = 0; i < b.scene.landmarks.size(); ++i) {
+    const SimLandmark& l = b.scene.landmarks[i];
+    RandomStream r = b.Stream(0x7c000000ull + i);  // one per landmark: never moves another's
+    if (!r.Chance(chance)) continue;
+    const double az0 = r.Uniform(0, 2 * M_PI);
+    const int tufts = r.Int(1, 3);
+    const float g = static_cast<float>(r.Uniform(0.8, 1.2));
+    const int surface = b.NewSurface({0.08f * g, 0.16f * g, 0.05f * g}, 0.36f,
+                                     semantic::kVegetation, Pattern::kLeaves);
+    for (int k = 0; k < tufts; ++k) {
+      const double az = az0 + k * 2.1 + r.Uniform(-0.4, 0.4);
+      const double reach = 0.5 * l.diameter + r.Uniform(0.0, 0.3);
+      const Eigen::Vector3d c =
+          l.base + Eigen::Vector3d(reach * std::cos(az), reach * std::sin(az), 0.0);
+      const Eigen::Matrix3d rot =
+          Eigen::AngleAxisd(r.Uniform(0, M_PI), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      b.AddShape(MakeEllipsoid(
+          c, rot, Eigen::Vector3d(r.Uniform(0.12, 0.3), r.Uniform(0.1, 0.25), r.Uniform(0.1, 0.35)),
+          surface));
+    }
   }
 }
 

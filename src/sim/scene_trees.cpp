@@ -1,5 +1,6 @@
-// Trees: a trunk cylinder reaching into an irregular crown made of jittered ellipsoids. Some
-// are planted in rows whose crowns touch; the rest stand alone in tree pits or front yards.
+// Trees: a trunk cylinder reaching into an irregular crown made of jittered ellipsoids, with a
+// few thin branches below the crown. Some are planted in rows whose crowns touch; the rest
+// stand alone in tree pits or front yards.
 #include "scene_builder.h"
 
 #include <Eigen/Geometry>
@@ -34,6 +35,27 @@ TreeShape DrawTree(RandomStream& r, const TreeOptions& o) {
 
 Eigen::Matrix3d Yaw(double angle) {
   return Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+}
+
+// Below the crown real trees are rarely bare lines: 2-5 thin branches leave the trunk between
+// about 1 m and just above the crown's base, rising 15-50 degrees, up to the crown's reach.
+// Drawn from a stream of their own (one per tree) so that they never move the layout.
+void AddLowBranches(SceneBuilder& b, SimLandmark& tree, const TreeShape& t,
+                    const Eigen::Vector3d& foot) {
+  RandomStream r = b.Stream(0x7b000000ull + b.scene.landmarks.size());
+  const Eigen::Vector3f bark(0.20f, 0.14f, 0.09f);
+  const int count = r.Int(2, 5);
+  for (int i = 0; i < count; ++i) {
+    const double z = r.Uniform(std::min(1.0, 0.5 * t.crown_base), t.crown_base + 0.5);
+    const double az = r.Uniform(0.0, 2.0 * M_PI), el = r.Uniform(0.26, 0.87);
+    const double length = std::min(2.5, t.crown_radius * r.Uniform(0.5, 1.0));
+    const Eigen::Vector3d dir(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az),
+                              std::sin(el));
+    const Eigen::Vector3d start = foot + Eigen::Vector3d(0, 0, z);
+    const double radius = std::max(0.015, 0.5 * t.trunk_diameter * r.Uniform(0.15, 0.3));
+    b.AddPart(tree, MakeCylinder(start, start + length * dir, radius, 0), "branch", bark, 0.32f,
+              semantic::kTrunk, Pattern::kBark);
+  }
 }
 
 void BuildTree(SceneBuilder& b, RandomStream& r, const TreeShape& t, double s, double d, int side) {
@@ -71,6 +93,7 @@ void BuildTree(SceneBuilder& b, RandomStream& r, const TreeShape& t, double s, d
     b.AddPart(tree, MakeEllipsoid(crown_centre + offset, rotation, radii, 0), "crown", leaves, 0.38f,
               semantic::kVegetation, Pattern::kLeaves);
   }
+  AddLowBranches(b, tree, t, Eigen::Vector3d(xy.x(), xy.y(), gz));
   b.Occupy(xy, 0.5 * t.trunk_diameter);
   b.tree_spots.push_back({xy, 0.5 * t.trunk_diameter, h, t.crown_base, s, side});
 }

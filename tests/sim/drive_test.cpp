@@ -18,7 +18,9 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <set>
 
@@ -39,6 +41,7 @@ SimOptions ExactOptions() {
   o.lidar.dropout = 0;
   o.lidar.outlier_rate = 0;
   o.lidar.reflectance_noise = 0;
+  o.lidar.foliage_depth = 0;  // crown returns on the crown's surface
   o.cameras.scale = 0.5;
   return o;
 }
@@ -126,41 +129,60 @@ TEST_F(SimDrive, LayoutAndTimestampsAreConsistentAcrossStreams) {
   EXPECT_FALSE(fs::exists(drive() / "image_00")) << "grey cameras are off by default";
 }
 
-TEST_F(SimDrive, LabelledPointsLieOnTheirLandmarkWhenDeskewed) {
-  const auto calib = ReadCalibration(date());
+// The labelled landmark points of a written drive, each put in the world with the pose of its
+// own firing time (deskewed) and with the frame's pose (raw).
+struct LandmarkPoint {
+  std::uint32_t id = 0, cls = 0;
+  Eigen::Vector3d world, world_raw;
+  Eigen::Vector3d sensor;  ///< the LiDAR's centre at the point's firing time
+};
+
+std::vector<LandmarkPoint> LandmarkPointsOf(const fs::path& drive, int frames) {
+  const auto calib = ReadCalibration(drive.parent_path());
   GeoPoint origin;
-  const auto poses = ReadOxtsPoses(drive(), kFrames, &origin);
-  const auto start = ReadStamps(drive() / "velodyne_points" / "timestamps_start.txt");
-  const auto stamp = ReadStamps(drive() / "velodyne_points" / "timestamps.txt");
-  const auto end = ReadStamps(drive() / "velodyne_points" / "timestamps_end.txt");
-  const LandmarkGeometry geometry = ReadLandmarkGeometry(root() / "ground_truth" / "objects.json");
-  EXPECT_NEAR(geometry.origin.latitude, origin.latitude, 1e-12);
+  const auto poses = ReadOxtsPoses(drive, frames, &origin);
+  const auto start = ReadStamps(drive / "velodyne_points" / "timestamps_start.txt");
+  const auto stamp = ReadStamps(drive / "velodyne_points" / "timestamps.txt");
+  const auto end = ReadStamps(drive / "velodyne_points" / "timestamps_end.txt");
   const Eigen::Affine3d imu_from_velo = calib.velo_from_imu.inverse();
-  double sum_sq = 0, sum_sq_raw = 0, worst = 0;
-  std::size_t labelled = 0;
-  const std::set<std::uint32_t> landmark_classes = {71, 70, 80, 81};
-  for (int i = 0; i < kFrames; ++i) {
-    const auto xyzr = ReadBinary<float>(drive() / "velodyne_points" / "data" / Name(i, ".bin"));
-    const auto labels = ReadBinary<std::uint32_t>(drive() / "velodyne_points" / "labels" / Name(i, ".label"));
-    ASSERT_EQ(xyzr.size(), 4 * labels.size());
-    for (std::size_t k = 0; k < labels.size(); ++k) {
-      const std::uint32_t id = labels[k] >> 16, cls = labels[k] & 0xffff;
-      if (id == 0) continue;
-      EXPECT_TRUE(landmark_classes.count(cls)) << "class " << cls;
+  std::vector<LandmarkPoint> out;
+  for (int i = 0; i < frames; ++i) {
+    const auto xyzr = ReadBinary<float>(drive / "velodyne_points" / "data" / Name(i, ".bin"));
+    const auto labels =
+        ReadBinary<std::uint32_t>(drive / "velodyne_points" / "labels" / Name(i, ".label"));
+    EXPECT_EQ(xyzr.size(), 4 * labels.size());
+    for (std::size_t k = 0; k < labels.size() && 4 * k + 2 < xyzr.size(); ++k) {
+      if ((labels[k] >> 16) == 0) continue;
       const Eigen::Vector3d p(xyzr[4 * k], xyzr[4 * k + 1], xyzr[4 * k + 2]);
       // Clockwise sweep from the back (seen from above): fraction = (pi - azimuth) / (2 pi).
       const double f = (M_PI - std::atan2(p.y(), p.x())) / (2 * M_PI);
       const auto t = start[i] + static_cast<std::int64_t>(std::llround(f * static_cast<double>(end[i] - start[i])));
-      const Eigen::Vector3d q = PoseAt(poses, stamp, t) * (imu_from_velo * p);
-      const Eigen::Vector3d q_raw = poses[static_cast<std::size_t>(i)] * (imu_from_velo * p);
-      const double d = DistanceToLandmarkSurface(geometry, static_cast<int>(id), q);
-      const double d_raw = DistanceToLandmarkSurface(geometry, static_cast<int>(id), q_raw);
-      sum_sq += d * d;
-      sum_sq_raw += d_raw * d_raw;
-      worst = std::max(worst, d);
-      ++labelled;
+      const Eigen::Affine3d map_from_velo = PoseAt(poses, stamp, t) * imu_from_velo;
+      out.push_back({labels[k] >> 16, labels[k] & 0xffff, map_from_velo * p,
+                     poses[static_cast<std::size_t>(i)] * (imu_from_velo * p),
+                     map_from_velo.translation()});
     }
   }
+  return out;
+}
+
+TEST_F(SimDrive, LabelledPointsLieOnTheirLandmarkWhenDeskewed) {
+  const LandmarkGeometry geometry = ReadLandmarkGeometry(root() / "ground_truth" / "objects.json");
+  GeoPoint origin;
+  ReadOxtsPoses(drive(), kFrames, &origin);
+  EXPECT_NEAR(geometry.origin.latitude, origin.latitude, 1e-12);
+  double sum_sq = 0, sum_sq_raw = 0, worst = 0;
+  const std::set<std::uint32_t> landmark_classes = {71, 70, 80, 81};
+  const std::vector<LandmarkPoint> points = LandmarkPointsOf(drive(), kFrames);
+  for (const LandmarkPoint& p : points) {
+    EXPECT_TRUE(landmark_classes.count(p.cls)) << "class " << p.cls;
+    const double d = DistanceToLandmarkSurface(geometry, static_cast<int>(p.id), p.world);
+    const double d_raw = DistanceToLandmarkSurface(geometry, static_cast<int>(p.id), p.world_raw);
+    sum_sq += d * d;
+    sum_sq_raw += d_raw * d_raw;
+    worst = std::max(worst, d);
+  }
+  const std::size_t labelled = points.size();
   ASSERT_GT(labelled, 2000u);
   const double rms = std::sqrt(sum_sq / labelled), rms_raw = std::sqrt(sum_sq_raw / labelled);
   // Float32 storage and interpolating 10 Hz poses leave well under a millimetre.
@@ -169,6 +191,57 @@ TEST_F(SimDrive, LabelledPointsLieOnTheirLandmarkWhenDeskewed) {
   // Without per-point poses the car's motion during the sweep smears the landmarks.
   EXPECT_GT(rms_raw, 20 * rms);
   EXPECT_GT(rms_raw, 0.05);
+}
+
+TEST(SimDriveRuns, BeamsEnterFoliageButStopAtWood) {
+  SimOptions o = ExactOptions();
+  o.frames = kFrames;
+  o.cameras.enabled = false;
+  o.lidar.azimuth_steps = 4000;
+  o.lidar.foliage_depth = 0.5;
+  const fs::path base = test::ScratchDir();
+  const SimSummary s = SimulateDrive(o, TestScene(), base);
+  const LandmarkGeometry geometry = ReadDriveGroundTruth(base).geometry;
+  // The depth along the beam: from where the beam first meets anything (the regenerated scene,
+  // in its world frame) to the return.
+  const SimScene scene = GenerateScene(TestScene(), o.seed);
+  const Eigen::Isometry3d world_from_map = geometry.map_from_world.inverse();
+  std::vector<double> crown_depths;
+  double worst_outside = 0, worst_wood = 0, shallowest = 0;
+  for (const LandmarkPoint& p : LandmarkPointsOf(s.drive_folder, o.frames)) {
+    const double d = SignedDistanceToLandmark(geometry, static_cast<int>(p.id), p.world);
+    if (p.cls == semantic::kVegetation) {
+      Ray ray;
+      ray.origin = world_from_map * p.sensor;
+      const Eigen::Vector3d to_point = world_from_map * p.world - ray.origin;
+      ray.direction = to_point.normalized();
+      const RayHit first = scene.Cast(ray, 0.0, to_point.norm() + 1.0);
+      ASSERT_TRUE(first.hit());
+      crown_depths.push_back(to_point.norm() - first.t);
+      shallowest = std::min(shallowest, crown_depths.back());
+      worst_outside = std::max(worst_outside, d);
+    } else {
+      // Wood inside a crown is inside the landmark's union: measure it to the wooden parts.
+      double to_wood = std::numeric_limits<double>::infinity();
+      for (const GroundTruthPart& part : geometry.Find(static_cast<int>(p.id))->parts) {
+        if (part.role != "crown")
+          to_wood = std::min(to_wood, std::abs(SignedDistance(part.shape, p.world)));
+      }
+      worst_wood = std::max(worst_wood, to_wood);
+    }
+  }
+  ASSERT_GT(crown_depths.size(), 150u);
+  // Crown returns lie inside the crown (none outside it), behind where their beam entered it;
+  // trunks, branches and poles stay exact surfaces.
+  EXPECT_LT(worst_outside, 0.005);
+  EXPECT_GT(shallowest, -0.005);
+  EXPECT_LT(worst_wood, 0.005);
+  // Exponential depths (mean 0.5 m, median 0.35 m), cut short where crowns are thinner.
+  std::sort(crown_depths.begin(), crown_depths.end());
+  const double median = crown_depths[crown_depths.size() / 2];
+  EXPECT_GT(median, 0.1);
+  EXPECT_LT(median, 0.4);
+  EXPECT_GT(crown_depths[crown_depths.size() * 9 / 10], 0.5);
 }
 
 // Points on a part's surface (a grid over its parameters).
@@ -281,7 +354,9 @@ TEST_F(SimDrive, GroundTruthSurfacePointsProjectIntoTheirMasks) {
     }
   }
   ASSERT_GT(tested, 1000u);
-  EXPECT_GT(static_cast<double>(exact) / tested, 0.995) << exact << " of " << tested;
+  // Leaf tufts on branches and weeds at the feet put many sub-pixel edges into the half-size
+  // images, where the rounded pixel may show what lies beside the sample: at most 1 %.
+  EXPECT_GT(static_cast<double>(exact) / tested, 0.99) << exact << " of " << tested;
   EXPECT_GT(static_cast<double>(near) / tested, 0.9999) << near << " of " << tested;
 }
 
@@ -422,6 +497,7 @@ TEST(SimDriveRuns, NoisyScanHasNoiseOutliersAndDropouts) {
   o.lidar = LidarSimOptions{};
   o.lidar.azimuth_steps = 2000;
   o.lidar.outlier_rate = 0.002;
+  o.lidar.foliage_depth = 0;  // only the range noise moves points off the surface
   o.cameras.enabled = false;
   const fs::path base = test::ScratchDir();
   const SimSummary s = SimulateDrive(o, TestScene(), base);

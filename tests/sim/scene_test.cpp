@@ -164,5 +164,71 @@ TEST(SimScene, LandmarkDistanceIsZeroOnItsSurface) {
   EXPECT_THROW(scene.LandmarkSignedDistance(99999, l.base), std::out_of_range);
 }
 
+TEST(SimScene, TreesHaveThinRisingBranchesBelowTheCrownTop) {
+  const SimScene scene = GenerateScene(SceneOptions{}, 1);
+  int trees = 0;
+  for (const SimLandmark& l : scene.landmarks) {
+    if (l.class_name != "tree") continue;
+    ++trees;
+    int branches = 0;
+    for (const LandmarkPart& part : l.parts) {
+      if (part.role != "branch") continue;
+      ++branches;
+      const Shape& b = scene.shapes[static_cast<std::size_t>(part.shape)];
+      ASSERT_EQ(b.type, ShapeType::kCylinder);
+      EXPECT_LT(b.extent.x(), 0.5 * l.diameter);                    // thinner than the trunk
+      EXPECT_LT((b.p0.head<2>() - l.base.head<2>()).norm(), 1e-9);  // leaves the trunk's axis
+      EXPECT_GT(b.p0.z(), l.base.z() + 0.4);
+      EXPECT_GT(b.p1.z(), b.p0.z());  // rises
+      EXPECT_LT(b.p1.z(), l.base.z() + l.height);
+      EXPECT_EQ(scene.SurfaceOf(part.shape).semantic, semantic::kTrunk);
+    }
+    EXPECT_GE(branches, 2) << "tree " << l.id;
+    EXPECT_LE(branches, 5) << "tree " << l.id;
+  }
+  EXPECT_GT(trees, 10);
+}
+
+// Leafy shapes of no landmark centred at the landmark's foot (on its base height, within reach
+// of its axis).
+int WeedsAtFoot(const SimScene& scene, const SimLandmark& l) {
+  int n = 0;
+  for (const Shape& shape : scene.shapes) {
+    const Surface& surface = scene.surfaces[static_cast<std::size_t>(shape.surface)];
+    if (shape.type != ShapeType::kEllipsoid || surface.landmark != 0 ||
+        surface.semantic != semantic::kVegetation) {
+      continue;
+    }
+    const double reach = (shape.p0.head<2>() - l.base.head<2>()).norm();
+    n += reach <= 0.5 * l.diameter + 0.3 + 1e-9 && std::abs(shape.p0.z() - l.base.z()) < 1e-9;
+  }
+  return n;
+}
+
+TEST(SimScene, FootWeedsGrowAtTheChosenShareOfLandmarks) {
+  SceneOptions options;
+  options.clutter.foot_weeds = 1.0;
+  const SimScene everywhere = GenerateScene(options, 4);
+  for (const SimLandmark& l : everywhere.landmarks) {
+    const int n = WeedsAtFoot(everywhere, l);
+    EXPECT_GE(n, 1) << "landmark " << l.id;
+    EXPECT_LE(n, 3 + 3) << "landmark " << l.id;  // its own, and a neighbour's within reach
+  }
+  options.clutter.foot_weeds = 0.0;
+  const SimScene nowhere = GenerateScene(options, 4);
+  for (const SimLandmark& l : nowhere.landmarks) EXPECT_EQ(WeedsAtFoot(nowhere, l), 0) << l.id;
+  // Weeds are drawn apart from the layout: the landmarks stand where they stood.
+  ASSERT_EQ(nowhere.landmarks.size(), everywhere.landmarks.size());
+  for (std::size_t i = 0; i < nowhere.landmarks.size(); ++i) {
+    EXPECT_EQ(nowhere.landmarks[i].base, everywhere.landmarks[i].base);
+  }
+  // The shipped share leaves some landmarks bare.
+  const SimScene shipped = GenerateScene(SceneOptions{}, 4);
+  int with = 0;
+  for (const SimLandmark& l : shipped.landmarks) with += WeedsAtFoot(shipped, l) > 0;
+  EXPECT_GT(with, 0);
+  EXPECT_LT(with, static_cast<int>(shipped.landmarks.size()));
+}
+
 }  // namespace
 }  // namespace landmarker::sim

@@ -19,7 +19,8 @@ namespace landmarker::sim {
 class SimScene;
 
 struct GroundTruthPart {
-  std::string role;  ///< "shaft", "arm", "lamp", "plate", "signal_head", "light", "cross_arm", "trunk", "crown"
+  std::string role;  ///< "shaft", "arm", "lamp", "plate", "signal_head", "light", "cross_arm",
+                     ///< "trunk", "branch", "crown"
   Shape shape;       ///< in the map frame
 };
 

@@ -46,7 +46,7 @@ struct Surface {
 };
 
 /// One shape of a landmark and what it is ("shaft", "arm", "lamp", "plate", "signal_head",
-/// "light", "cross_arm", "trunk", "crown").
+/// "light", "cross_arm", "trunk", "branch", "crown").
 struct LandmarkPart {
   int shape = 0;  ///< index into SimScene::shapes
   std::string role;

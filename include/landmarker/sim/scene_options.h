@@ -85,12 +85,15 @@ struct ClutterOptions {
   int cars = 26;                 ///< parked cars (both parking strips)
   int bushes = 30;
   double fence_probability = 0.7;  ///< chance that a gap between buildings is fenced
+  double foot_weeds = 0.6;         ///< chance that weeds grow at a pole's or tree's foot
 
   void Visit(FieldVisitor& v) {
     v.Field("cars", cars, "parked cars along both kerbs", Bounds{0, 1000});
     v.Field("bushes", bushes, "bushes in front yards and gaps", Bounds{0, 1000});
     v.Field("fence_probability", fence_probability,
             "chance that a gap between buildings is closed by a fence", kUnit);
+    v.Field("foot_weeds", foot_weeds,
+            "chance that a tuft of weeds or grass grows at the foot of a pole or tree", kUnit);
   }
 };
 

@@ -19,6 +19,7 @@ struct LidarSimOptions {
   double max_range = 120.0;         ///< [m]
   double min_range = 0.9;           ///< [m]
   double reflectance_noise = 0.02;  ///< sigma of the reflectance channel
+  double foliage_depth = 0.5;       ///< [m] mean depth a beam enters foliage (0 = surface)
 
   void Visit(FieldVisitor& v) {
     v.Field("azimuth_steps", azimuth_steps,
@@ -34,6 +35,11 @@ struct LidarSimOptions {
     v.Field("min_range", min_range, "minimum range [m]", Bounds{0, 5});
     v.Field("reflectance_noise", reflectance_noise, "Gaussian noise of the reflectance, sigma",
             Bounds{0, 1});
+    v.Field("foliage_depth", foliage_depth,
+            "mean depth a beam enters crowns and bushes before it returns (exponentially "
+            "distributed; beams that leave the foliage go on to what lies behind); 0 = a solid "
+            "surface [m]",
+            Bounds{0, 10});
   }
 };
 
