@@ -13,6 +13,16 @@ DATA="${LANDMARKER_DATA:-../shared/data}"
 SIM_DIR="$BUILD_DIR/default_model_drives"
 [[ -x "$LM" ]] || { echo "build first: $LM not found" >&2; exit 2; }
 
+# Drives simulated by another version of the simulator are simulated again: a stamp of its
+# sources and scene file sits next to them.
+stamp="$(cat src/sim/*.cpp src/sim/*.h include/landmarker/sim/*.h datasets/street_default.yaml | sha256sum | cut -c1-16)"
+if [[ -d "$SIM_DIR" && "$(cat "$SIM_DIR/simulator_stamp" 2>/dev/null)" != "$stamp" ]]; then
+  echo "note: $SIM_DIR was simulated by another simulator version, simulating again" >&2
+  rm -rf "$SIM_DIR"
+fi
+mkdir -p "$SIM_DIR"
+echo "$stamp" > "$SIM_DIR/simulator_stamp"
+
 samples=()
 # Seeds 1, 10 and 11 are left out: they are the held-out test drives of the README.
 for seed in 2 3 4 5 6 7 8 9 12 13 14 15; do
