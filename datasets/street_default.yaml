@@ -93,6 +93,8 @@ trees:
   max_trunk_diameter: 0.6
   # share of trees planted in rows whose crowns touch each other
   row_fraction: 0.4
+  # 2-5 thin branches below each tree's crown
+  low_branches: true
 
 # the ego car's drive along the right lane
 drive:

@@ -93,7 +93,9 @@ void BuildTree(SceneBuilder& b, RandomStream& r, const TreeShape& t, double s, d
     b.AddPart(tree, MakeEllipsoid(crown_centre + offset, rotation, radii, 0), "crown", leaves, 0.38f,
               semantic::kVegetation, Pattern::kLeaves);
   }
-  AddLowBranches(b, tree, t, Eigen::Vector3d(xy.x(), xy.y(), gz));
+  if (b.scene.options.trees.low_branches) {
+    AddLowBranches(b, tree, t, Eigen::Vector3d(xy.x(), xy.y(), gz));
+  }
   b.Occupy(xy, 0.5 * t.trunk_diameter);
   b.tree_spots.push_back({xy, 0.5 * t.trunk_diameter, h, t.crown_base, s, side});
 }

@@ -187,6 +187,15 @@ TEST(SimScene, TreesHaveThinRisingBranchesBelowTheCrownTop) {
     EXPECT_LE(branches, 5) << "tree " << l.id;
   }
   EXPECT_GT(trees, 10);
+  // Switched off: no branches, and the landmarks stand where they stood.
+  SceneOptions bare;
+  bare.trees.low_branches = false;
+  const SimScene without = GenerateScene(bare, 1);
+  ASSERT_EQ(without.landmarks.size(), scene.landmarks.size());
+  for (std::size_t i = 0; i < scene.landmarks.size(); ++i) {
+    EXPECT_EQ(without.landmarks[i].base, scene.landmarks[i].base);
+    for (const LandmarkPart& part : without.landmarks[i].parts) EXPECT_NE(part.role, "branch");
+  }
 }
 
 // Leafy shapes of no landmark centred at the landmark's foot (on its base height, within reach

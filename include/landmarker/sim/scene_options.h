@@ -125,6 +125,7 @@ struct TreeOptions {
   double min_trunk_diameter = 0.18; ///< [m]
   double max_trunk_diameter = 0.6;  ///< [m]
   double row_fraction = 0.4;        ///< share planted in rows with touching crowns
+  bool low_branches = true;         ///< 2-5 thin branches below each crown
 
   void Visit(FieldVisitor& v) {
     v.Field("count", count, "trees (trunk + irregular crown)", Bounds{0, 1000});
@@ -134,6 +135,7 @@ struct TreeOptions {
     v.Field("max_trunk_diameter", max_trunk_diameter, "thickest trunk [m]", Bounds{0.05, 2});
     v.Field("row_fraction", row_fraction,
             "share of trees planted in rows whose crowns touch each other", kUnit);
+    v.Field("low_branches", low_branches, "2-5 thin branches below each tree's crown");
   }
   std::vector<std::string> Check() const;
 };
