@@ -19,9 +19,15 @@ LM="$BUILD_DIR/landmarker"
 
 if [[ -z "$INPUT" ]]; then
   SIM="$OUT/sim_drive"
+  stamp="$(tools/simulator_stamp.sh)"
+  if [[ -f "$SIM/ground_truth/landmarks.json" && "$(cat "$SIM/simulator_stamp" 2>/dev/null)" != "$stamp" ]]; then
+    echo "[demo] $SIM was simulated by another simulator version, simulating again"
+    rm -rf "$SIM"
+  fi
   if [[ ! -f "$SIM/ground_truth/landmarks.json" ]]; then
     echo "[demo] simulating the default street drive into $SIM"
     "$LM" simulate --output "$SIM" --seed 1 --overwrite
+    echo "$stamp" > "$SIM/simulator_stamp"
   else
     echo "[demo] reusing the simulated drive in $SIM"
   fi

@@ -15,7 +15,7 @@ SIM_DIR="$BUILD_DIR/default_model_drives"
 
 # Drives simulated by another version of the simulator are simulated again: a stamp of its
 # sources and scene file sits next to them.
-stamp="$(cat src/sim/*.cpp src/sim/*.h include/landmarker/sim/*.h datasets/street_default.yaml | sha256sum | cut -c1-16)"
+stamp="$(tools/simulator_stamp.sh)"
 if [[ -d "$SIM_DIR" && "$(cat "$SIM_DIR/simulator_stamp" 2>/dev/null)" != "$stamp" ]]; then
   echo "note: $SIM_DIR was simulated by another simulator version, simulating again" >&2
   rm -rf "$SIM_DIR"
