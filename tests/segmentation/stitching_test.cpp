@@ -68,9 +68,8 @@ TEST(Stitching, ShaftJoinsTheSignBoardAboveIt) {
 TEST(Stitching, WideFragmentAboveMustStartOverTheShaft) {
   std::vector<Eigen::Vector3f> aside = Board(0.9, 0.6, 0.05, 1.9);
   for (auto& p : aside) p.x() += 1.0f;
-  EXPECT_EQ(
-      StitchClusters(Fragments(Shaft(), aside).points, Fragments(Shaft(), aside).clusters).size(),
-      2u);
+  const TwoFragments offset = Fragments(Shaft(), aside);
+  EXPECT_EQ(StitchClusters(offset.points, offset.clusters).size(), 2u);
 
   const TwoFragments high = Fragments(Shaft(), Board(0.9, 0.6, 0.05, 3.2));  // gap 1.9 m > 1.5 m
   EXPECT_EQ(StitchClusters(high.points, high.clusters).size(), 2u);
