@@ -137,10 +137,12 @@ struct LandmarkPoint {
   Eigen::Vector3d sensor;  ///< the LiDAR's centre at the point's firing time
 };
 
-std::vector<LandmarkPoint> LandmarkPointsOf(const fs::path& drive, int frames) {
+std::vector<LandmarkPoint> LandmarkPointsOf(const fs::path& drive, int frames,
+                                            GeoPoint* origin = nullptr) {
   const auto calib = ReadCalibration(drive.parent_path());
-  GeoPoint origin;
-  const auto poses = ReadOxtsPoses(drive, frames, &origin);
+  GeoPoint first_fix;
+  const auto poses = ReadOxtsPoses(drive, frames, &first_fix);
+  if (origin) *origin = first_fix;
   const auto start = ReadStamps(drive / "velodyne_points" / "timestamps_start.txt");
   const auto stamp = ReadStamps(drive / "velodyne_points" / "timestamps.txt");
   const auto end = ReadStamps(drive / "velodyne_points" / "timestamps_end.txt");
@@ -169,11 +171,10 @@ std::vector<LandmarkPoint> LandmarkPointsOf(const fs::path& drive, int frames) {
 TEST_F(SimDrive, LabelledPointsLieOnTheirLandmarkWhenDeskewed) {
   const LandmarkGeometry geometry = ReadLandmarkGeometry(root() / "ground_truth" / "objects.json");
   GeoPoint origin;
-  ReadOxtsPoses(drive(), kFrames, &origin);
+  const std::vector<LandmarkPoint> points = LandmarkPointsOf(drive(), kFrames, &origin);
   EXPECT_NEAR(geometry.origin.latitude, origin.latitude, 1e-12);
   double sum_sq = 0, sum_sq_raw = 0, worst = 0;
   const std::set<std::uint32_t> landmark_classes = {71, 70, 80, 81};
-  const std::vector<LandmarkPoint> points = LandmarkPointsOf(drive(), kFrames);
   for (const LandmarkPoint& p : points) {
     EXPECT_TRUE(landmark_classes.count(p.cls)) << "class " << p.cls;
     const double d = DistanceToLandmarkSurface(geometry, static_cast<int>(p.id), p.world);
@@ -224,8 +225,9 @@ TEST(SimDriveRuns, BeamsEnterFoliageButStopAtWood) {
       // Wood inside a crown is inside the landmark's union: measure it to the wooden parts.
       double to_wood = std::numeric_limits<double>::infinity();
       for (const GroundTruthPart& part : geometry.Find(static_cast<int>(p.id))->parts) {
-        if (part.role != "crown")
+        if (part.role != "crown") {
           to_wood = std::min(to_wood, std::abs(SignedDistance(part.shape, p.world)));
+        }
       }
       worst_wood = std::max(worst_wood, to_wood);
     }
@@ -354,8 +356,8 @@ TEST_F(SimDrive, GroundTruthSurfacePointsProjectIntoTheirMasks) {
     }
   }
   ASSERT_GT(tested, 1000u);
-  // Leaf tufts on branches and weeds at the feet put many sub-pixel edges into the half-size
-  // images, where the rounded pixel may show what lies beside the sample: at most 1 %.
+  // Thin branches and weeds at the feet put many sub-pixel edges into the half-size images,
+  // where the rounded pixel may show what lies beside the sample: at most 1 %.
   EXPECT_GT(static_cast<double>(exact) / tested, 0.99) << exact << " of " << tested;
   EXPECT_GT(static_cast<double>(near) / tested, 0.9999) << near << " of " << tested;
 }
