@@ -10,7 +10,10 @@
 //              ignored on both sides.
 //
 // usage: bench_label_accuracy --sim SIM_DIR --labels LABEL_DIR [--map MAP] [--match id|iou]
-//                             [--reach 0.15] [--seed 1] [--dump DIR] [--worst N] [--edges 1]
+//                             [--reach 0.15] [--seed 1] [--dump DIR] [--dump-landmark ID]
+//                             [--worst N] [--edges 1]
+// --dump DIR writes one diagnostic image per frame (observed truth green, ignored truth grey,
+// ours red); --dump-landmark ID restricts it to one landmark.
 // --edges 1 adds, per size bin of the observed truth, where matched masks differ: signed edge
 // offsets, missed/extra pixels split into lateral ones and ones above/below our mask, and the
 // 1-D box IoU in x and y.
@@ -233,6 +236,7 @@ int main(int argc, char** argv) {
   double reach = 0.15;
   std::int64_t seed = 1;
   int worst = 0;  // print this many matched pairs with the lowest observed mask IoU
+  int dump_landmark = -1;  // --dump-landmark: dump only this landmark's truth and masks
   bool show_edges = false;
   const std::vector<int> edge_bins = {0, 200, 800, 1 << 30};
   std::vector<EdgeStats> edge_stats(edge_bins.size() - 1);
@@ -245,6 +249,7 @@ int main(int argc, char** argv) {
     if (key == "--reach") reach = std::stod(value);
     if (key == "--seed") seed = std::stoll(value);
     if (key == "--dump") dump_dir = value;
+    if (key == "--dump-landmark") dump_landmark = std::stoi(value);
     if (key == "--worst") worst = std::stoi(value);
     if (key == "--edges") show_edges = value == "1";
   }
@@ -343,12 +348,14 @@ int main(int argc, char** argv) {
           for (int y = 0; y < h; ++y) {
             for (int x = 0; x < w; ++x) {
               const std::size_t p = static_cast<std::size_t>(y) * w + x;
-              if (truth[p] && observed_ids.count(truth[p])) {
+              if (truth[p] && observed_ids.count(truth[p]) &&
+                  (dump_landmark < 0 || truth[p] == dump_landmark)) {
                 img.at<cv::Vec3b>(y, x) = ignore[p] ? cv::Vec3b(90, 90, 90) : cv::Vec3b(0, 200, 0);
               }
             }
           }
           for (const auto& e : ours) {
+            if (dump_landmark >= 0 && e.id != dump_landmark) continue;
             for (int y = 0; y < e.box.h; ++y) {
               for (int x = 0; x < e.box.w; ++x) {
                 if (e.mask.at(x, y)) img.at<cv::Vec3b>(e.box.y + y, e.box.x + x)[2] = 255;
