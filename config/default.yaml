@@ -382,6 +382,14 @@ projection:
   hull_shape: "concave"
   # side of the square each projected point covers in a mask, in footprints [-]
   point_extent: 0.5
+  # hull method: neighbourhood in which a landmark point is judged to lie on a thin part (branch, arm), drawn as segments instead of hulled; 0 = off [m]
+  thin_part_radius_m: 0.3
+  # thin part: largest spread of the neighbourhood across its main axis [m]
+  thin_part_max_spread_m: 0.04
+  # thin part: smallest ratio of the spread along the axis to the spread across [-]
+  thin_part_min_elongation: 3.0
+  # thin part: smallest angle of the axis to vertical (vertical shafts are hulled) [deg]
+  thin_part_min_tilt_deg: 20.0
   # concave hull disc diameter in projected point spacings [-]
   concave_edge_factor: 4.0
   # points method closing kernel in projected point spacings [-]

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 namespace landmarker {
 namespace {
@@ -49,6 +50,7 @@ struct Roi {
 struct LandmarkFrame {
   int k = -1;                          // landmark index; -1 = not in view
   std::vector<ProjectedPoint> points;  // in front and within the (margin) field of view
+  std::vector<std::uint32_t> cloud_index;  // per projected point, its index in the cloud
   std::vector<SplatSize> splats;
   std::vector<float> footprint;
   std::vector<std::uint8_t> visible;   // per point; 0 for points outside the image
@@ -102,6 +104,42 @@ std::vector<float> SpreadDepth(const std::vector<float>& own, const Roi& roi, in
   return out;
 }
 
+// Draws the thin parts of a landmark into its mask: each thin point's square and a segment as
+// wide as the narrower square to each neighbour along its line (both projected).
+template <class HalfSide>
+void DrawThinParts(LandmarkFrame& lf, const ThinParts& parts, const Eigen::Vector2f& origin,
+                   HalfSide&& square_half) {
+  constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+  std::vector<std::uint32_t> projected(parts.thin.size(), kNone);  // cloud index -> point
+  for (std::size_t i = 0; i < lf.points.size(); ++i) {
+    projected[lf.cloud_index[i]] = static_cast<std::uint32_t>(i);
+  }
+  cv::Mat view(lf.roi.h, lf.roi.w, CV_8U, lf.mask.pixels.data());
+  const auto at = [&](std::uint32_t i) {
+    const Eigen::Vector2f q = Eigen::Vector2f(lf.points[i].u, lf.points[i].v) - origin;
+    // cv::line takes integer pixels in fixed point: 4 fractional bits.
+    return cv::Point(static_cast<int>(std::lround(q.x() * 16.0f)),
+                     static_cast<int>(std::lround(q.y() * 16.0f)));
+  };
+  for (std::size_t i = 0; i < lf.points.size(); ++i) {
+    if (!parts.thin[lf.cloud_index[i]]) continue;
+    int x0, x1, y0, y1;
+    const float h = square_half(i);
+    SplatSpan(lf.points[i].u - origin.x(), h, x0, x1);
+    SplatSpan(lf.points[i].v - origin.y(), h, y0, y1);
+    for (int y = std::max(y0, 0); y <= std::min(y1, lf.roi.h - 1); ++y) {
+      for (int x = std::max(x0, 0); x <= std::min(x1, lf.roi.w - 1); ++x) lf.mask.set(x, y);
+    }
+  }
+  for (const auto& [a, b] : parts.links) {
+    const std::uint32_t i = projected[a], j = projected[b];
+    if (i == kNone || j == kNone) continue;
+    const float side = 2.0f * std::min(square_half(i), square_half(j));
+    const int width = std::max(1, static_cast<int>(std::lround(side)));
+    cv::line(view, at(i), at(j), cv::Scalar(1), width, cv::LINE_8, 4);
+  }
+}
+
 // Projects a landmark, decides which of its points are visible and builds its candidate mask.
 void ProcessLandmark(LandmarkFrame& lf, const LandmarkCloud& cloud, const CameraView& view,
                      const DepthBuffer& depth, const ProjectionOptions& o) {
@@ -111,6 +149,7 @@ void ProcessLandmark(LandmarkFrame& lf, const LandmarkCloud& cloud, const Camera
   for (std::size_t i = 0; i < cloud.points.size(); ++i) {
     if (!view.Project(cloud.points[i], p)) continue;
     lf.points.push_back(p);
+    lf.cloud_index.push_back(static_cast<std::uint32_t>(i));
     lf.splats.push_back(SplatOf(p, view.RotateToCamera(cloud.normal[i]), cloud.footprint[i], focal, o));
     lf.footprint.push_back(cloud.footprint[i]);
   }
@@ -170,10 +209,19 @@ void ProcessLandmark(LandmarkFrame& lf, const LandmarkCloud& cloud, const Camera
   std::vector<float> half;
   const float extent = static_cast<float>(o.point_extent);
   const Eigen::Vector2f origin(static_cast<float>(lf.roi.x0), static_cast<float>(lf.roi.y0));
+  const auto square_half = [&](std::size_t i) {
+    return 0.5f * extent * focal * lf.footprint[i] / lf.points[i].depth;
+  };
+  // Hulls take the landmark's body; its thin parts are drawn as segments afterwards.
+  const std::vector<std::uint8_t>& thin = cloud.thin.thin;
+  const auto thin_points = std::count(thin.begin(), thin.end(), 1);
+  const bool split = hull && thin.size() == cloud.points.size() && thin_points > 0 &&
+                     thin_points < static_cast<std::ptrdiff_t>(thin.size());
   for (std::size_t i = 0; i < lf.points.size(); ++i) {
     if (!hull && !lf.visible[i]) continue;
+    if (split && thin[lf.cloud_index[i]]) continue;
     uv.push_back(Eigen::Vector2f(lf.points[i].u, lf.points[i].v) - origin);
-    half.push_back(0.5f * extent * focal * lf.footprint[i] / lf.points[i].depth);
+    half.push_back(square_half(i));
   }
   if (hull && o.hull_shape == "convex") {
     lf.mask = ConvexHullMask(uv, half, lf.roi.w, lf.roi.h);
@@ -196,6 +244,7 @@ void ProcessLandmark(LandmarkFrame& lf, const LandmarkCloud& cloud, const Camera
     }
     lf.mask = CloseMask(marks, kernel);
   }
+  if (split) DrawThinParts(lf, cloud.thin, origin, square_half);
 
   // Cut: remove pixels where something else is clearly nearer than the landmark.
   lf.depth = SpreadDepth(lf.own, lf.roi, kernel, zmin);

@@ -190,6 +190,15 @@ LandmarkScene BuildLandmarkScene(const LandmarkSet& set, const PointCloud& map,
     clouds[k] = FromCylinder(scene.landmarks[k], index, options.cylinder_margin_m);
     if (scene.source != "cylinder") ++scene.fallbacks;
   }
+  ThinPartOptions thin;
+  thin.radius_m = options.mask_method == "hull" ? options.thin_part_radius_m : 0.0;  // hulls only
+  thin.max_spread_m = options.thin_part_max_spread_m;
+  thin.min_elongation = options.thin_part_min_elongation;
+  thin.min_tilt_deg = options.thin_part_min_tilt_deg;
+#pragma omp parallel for schedule(dynamic, 1)
+  for (std::size_t k = 0; k < clouds.size(); ++k) {
+    clouds[k].thin = FindThinParts(clouds[k].points, thin);
+  }
   scene.clouds = std::move(clouds);
   if (scene.fallbacks > 0) {
     LogWarn("{} of {} landmarks had no {} points and use the cylinder rule", scene.fallbacks,

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <map>
 
 namespace landmarker {
@@ -15,6 +17,7 @@ using test::MiniWorld;
 constexpr int kPole = 1;
 constexpr int kTree = 2;
 constexpr int kFarPole = 3;
+constexpr int kBranchyTree = 4;
 
 struct World {
   MiniWorld world;
@@ -223,6 +226,144 @@ TEST(LabelFrame, NothingBehindTheCamera) {
   // Looking backwards along the road: every landmark is behind.
   const Labelled l = Label(w, Method("hull"), test::ForwardCamera({2, 0, 1.65}, M_PI));
   EXPECT_TRUE(l.labels.instances.empty());
+}
+
+// A tree with two thin branches (r 2.5 cm) rising 35 deg off vertical from its trunk (r 0.2 m),
+// broadside to the camera 12 m away: the far one (from the road) reaches into the crown, the
+// near one ends in the open. The LiDAR hits the branches on every scan line that crosses them,
+// so the hull of all the tree's points closes the wedge between far branch, trunk and crown,
+// and the hole filling fills it, though the camera sees the background there.
+const Eigen::Vector3d kBranchyBase(14, -2, 0);
+constexpr double kBranchTilt = 35.0 * M_PI / 180.0;
+
+// The point `s` metres along a branch's axis; the far branch leaves the trunk's axis at 1.4 m
+// towards map -y, the near one at 1.2 m towards +y.
+Eigen::Vector3d OnBranch(bool far, double s) {
+  const double side = far ? -1.0 : 1.0, z0 = far ? 1.4 : 1.2;
+  return kBranchyBase +
+         Eigen::Vector3d(0, side * s * std::sin(kBranchTilt), z0 + s * std::cos(kBranchTilt));
+}
+
+World MakeBranchyTree(double elevation_step_deg = 0.25) {
+  World w;
+  w.world.AddGround();
+  w.world.AddCylinder(kBranchyBase, 0.2, 3.0, kBranchyTree);
+  w.world.AddSphere(kBranchyBase + Eigen::Vector3d(0, 0, 4.2), 1.5, kBranchyTree);
+  for (const bool far : {true, false}) {
+    w.world.AddCapsule(OnBranch(far, 0.0), OnBranch(far, 2.2), 0.025, kBranchyTree);
+  }
+  // Half the street's azimuth density and only towards the tree: the thin-part search spends
+  // its time on the crown's neighbourhoods.
+  for (double x : {0.0, 3.0, 6.0}) {
+    w.world.Scan({x, 0.3, 1.73}, -40, 20, 0.16, -24, 26, elevation_step_deg, 60.0, w.map);
+  }
+  w.landmarks.landmarks = {MakeLandmark(kBranchyTree, "tree", kBranchyBase, 5.7, 3.0)};
+  return w;
+}
+
+// One frame of the street camera labelled with thin parts (the defaults) and without (radius
+// 0), from one map index.
+struct ThinComparison {
+  Labelled with, without;
+  std::int64_t thin_points = 0;  // over all landmarks, with thin parts
+};
+
+ThinComparison CompareThinParts(const World& w) {
+  const Eigen::Isometry3d cam_from_map = test::ForwardCamera({2, 0, 1.65});
+  ThinComparison c;
+  const ProjectionOptions with = Method("hull");
+  ProjectionOptions without = with;
+  without.thin_part_radius_m = 0.0;
+  const MapIndex index = BuildMapIndex(w.map, with);
+  for (const bool thin : {true, false}) {
+    const ProjectionOptions& o = thin ? with : without;
+    Labelled& l = thin ? c.with : c.without;
+    const LandmarkScene scene = BuildLandmarkScene(w.landmarks, w.map, index, nullptr, o);
+    for (const auto& cloud : scene.clouds) {
+      if (thin) c.thin_points += std::count(cloud.thin.thin.begin(), cloud.thin.thin.end(), 1);
+    }
+    l.camera = test::KittiLikeCamera();
+    l.labels = LabelFrame({index, scene, l.camera, cam_from_map}, o);
+  }
+  c.with.truth = w.world.Render(c.with.camera, cam_from_map);
+  c.without.truth = c.with.truth;
+  return c;
+}
+
+// The pixel nearest to where a map point projects in the street camera; (-1, -1) behind it.
+Eigen::Vector2i PixelOf(const Labelled& l, const Eigen::Vector3d& point) {
+  const auto uv = l.camera.Project(test::ForwardCamera({2, 0, 1.65}) * point);
+  if (!uv) return {-1, -1};
+  return {static_cast<int>(std::lround(uv->x())), static_cast<int>(std::lround(uv->y()))};
+}
+
+int TruthAt(const Labelled& l, const Eigen::Vector2i& q) {
+  EXPECT_TRUE(q.x() >= 0 && q.y() >= 0 && q.x() < l.camera.width && q.y() < l.camera.height);
+  return l.truth[static_cast<std::size_t>(q.y()) * l.camera.width + q.x()];
+}
+
+TEST(LabelFrame, ThinBranchesAreDrawnAsLinesAndTheWedgeBesideThemStaysOpen) {
+  const ThinComparison c = CompareThinParts(MakeBranchyTree());
+  ASSERT_GT(c.thin_points, 100) << "the branches were not found";
+  const double iou_with = IouWithTruth(c.with, kBranchyTree);
+  const double iou_without = IouWithTruth(c.without, kBranchyTree);
+  EXPECT_GE(iou_with, 0.9);
+  EXPECT_GT(iou_with, iou_without + 0.03);
+
+  const InstanceMask* with = Find(c.with.labels, kBranchyTree);
+  const InstanceMask* without = Find(c.without.labels, kBranchyTree);
+  ASSERT_NE(with, nullptr);
+  ASSERT_NE(without, nullptr);
+  const int W = c.with.camera.width, H = c.with.camera.height;
+  const BinaryMask with_mask = with->FullMask(W, H), without_mask = without->FullMask(W, H);
+
+  // Halfway between trunk and far branch, below the crown: 15 px from each in the image.
+  const Eigen::Vector2i wedge = PixelOf(c.with, kBranchyBase + Eigen::Vector3d(0, -0.45, 2.4));
+  ASSERT_EQ(TruthAt(c.with, wedge), 0);
+  EXPECT_TRUE(without_mask.at(wedge.x(), wedge.y()));
+  EXPECT_FALSE(with_mask.at(wedge.x(), wedge.y()));
+
+  // The branches themselves stay in the mask (points on their axes, clear of trunk and crown).
+  for (const bool far : {true, false}) {
+    for (double s : {0.6, 1.0, 1.4}) {
+      const Eigen::Vector2i q = PixelOf(c.with, OnBranch(far, s));
+      ASSERT_EQ(TruthAt(c.with, q), kBranchyTree);
+      EXPECT_TRUE(with_mask.at(q.x(), q.y())) << (far ? "far" : "near") << " branch at " << s;
+    }
+  }
+}
+
+TEST(LabelFrame, ThinBranchesHaveNoGapsBetweenSparseScanLines) {
+  // Scan lines 1 deg apart cross the branches about 25 cm apart, so their points' squares
+  // leave gaps along a branch: the segments between linked points must close them.
+  const ThinComparison c = CompareThinParts(MakeBranchyTree(/*elevation_step_deg=*/1.0));
+  const InstanceMask* tree = Find(c.with.labels, kBranchyTree);
+  ASSERT_NE(tree, nullptr);
+  const BinaryMask mask = tree->FullMask(c.with.camera.width, c.with.camera.height);
+  // Every 2 cm along the near branch's axis, from clear of the trunk to 0.4 m from its end.
+  int gaps = 0;
+  for (int k = 0; k <= 65; ++k) {
+    const Eigen::Vector2i q = PixelOf(c.with, OnBranch(/*far=*/false, 0.5 + 0.02 * k));
+    ASSERT_EQ(TruthAt(c.with, q), kBranchyTree) << "sample " << k;
+    gaps += mask.at(q.x(), q.y()) ? 0 : 1;
+  }
+  EXPECT_EQ(gaps, 0);
+  EXPECT_GT(IouWithTruth(c.with, kBranchyTree), IouWithTruth(c.without, kBranchyTree) + 0.03);
+}
+
+TEST(LabelFrame, ThinPartsChangeNothingOnAStreetWithoutBranches) {
+  // Its poles, trunk and crown have no thin tilted part, so every mask stays as it was.
+  const ThinComparison c = CompareThinParts(MakeWorld());
+  EXPECT_EQ(c.thin_points, 0);
+  ASSERT_EQ(c.with.labels.instances.size(), c.without.labels.instances.size());
+  for (std::size_t i = 0; i < c.with.labels.instances.size(); ++i) {
+    const InstanceMask& a = c.with.labels.instances[i];
+    const InstanceMask& b = c.without.labels.instances[i];
+    EXPECT_EQ(a.landmark_id, b.landmark_id);
+    EXPECT_EQ(a.box.x, b.box.x);
+    EXPECT_EQ(a.box.y, b.box.y);
+    EXPECT_EQ(a.mask.pixels, b.mask.pixels) << "landmark " << a.landmark_id;
+  }
 }
 
 }  // namespace

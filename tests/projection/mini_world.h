@@ -1,8 +1,9 @@
 #pragma once
 // A tiny analytic world for known-answer projection tests: a ground plane, vertical cylinders,
-// spheres and axis-aligned boxes, each with an instance id. A simulated LiDAR samples it by ray
-// casting (so points exist only where a sensor could see them, like a real map), and the exact
-// instance mask of a camera is obtained by casting one ray through every pixel centre.
+// spheres, axis-aligned boxes and capsules (rods between any two points: branches, lamp arms),
+// each with an instance id. A simulated LiDAR samples it by ray casting (so points exist only
+// where a sensor could see them, like a real map), and the exact instance mask of a camera is
+// obtained by casting one ray through every pixel centre.
 
 #include "landmarker/core/point_cloud.h"
 #include "landmarker/dataset/camera.h"
@@ -10,6 +11,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -17,9 +19,10 @@
 namespace landmarker::test {
 
 struct MiniShape {
-  enum Kind { kGround, kCylinder, kSphere, kBox } kind = kGround;
-  Eigen::Vector3d a = Eigen::Vector3d::Zero();  ///< cylinder base centre / sphere centre / box lo
-  Eigen::Vector3d b = Eigen::Vector3d::Zero();  ///< box hi
+  enum Kind { kGround, kCylinder, kSphere, kBox, kCapsule } kind = kGround;
+  /// cylinder base centre / sphere centre / box lo / capsule axis start
+  Eigen::Vector3d a = Eigen::Vector3d::Zero();
+  Eigen::Vector3d b = Eigen::Vector3d::Zero();  ///< box hi / capsule axis end
   double radius = 0.0;
   double height = 0.0;
   int instance = 0;                             ///< 0 = background
@@ -36,6 +39,11 @@ class MiniWorld {
   }
   void AddBox(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, int instance) {
     shapes_.push_back({MiniShape::kBox, lo, hi, 0, 0, instance});
+  }
+  /// A cylinder of `radius` around the segment from `start` to `end`, with round ends.
+  void AddCapsule(const Eigen::Vector3d& start, const Eigen::Vector3d& end, double radius,
+                  int instance) {
+    shapes_.push_back({MiniShape::kCapsule, start, end, radius, 0, instance});
   }
 
   /// Nearest hit along origin + t dir (dir unit); returns t (inf if none) and the instance.
@@ -98,14 +106,8 @@ class MiniWorld {
         const double t = -o.z() / d.z();
         return t > kEps ? t : kInf;
       }
-      case MiniShape::kSphere: {
-        const Eigen::Vector3d oc = o - s.a;
-        const double b = oc.dot(d), c = oc.squaredNorm() - s.radius * s.radius;
-        const double disc = b * b - c;
-        if (disc < 0) return kInf;
-        const double t = -b - std::sqrt(disc);
-        return t > kEps ? t : kInf;
-      }
+      case MiniShape::kSphere:
+        return SphereHit(s.a, s.radius, o, d);
       case MiniShape::kCylinder: {
         const double ox = o.x() - s.a.x(), oy = o.y() - s.a.y();
         const double A = d.x() * d.x() + d.y() * d.y();
@@ -140,8 +142,34 @@ class MiniWorld {
         }
         return (t0 <= t1 && t0 > kEps) ? t0 : kInf;
       }
+      case MiniShape::kCapsule: {
+        // The side: distance to the axis line is the radius, between the ends; else the caps.
+        const Eigen::Vector3d axis = s.b - s.a;
+        const double length = axis.norm();
+        const Eigen::Vector3d u = axis / length, w = o - s.a;
+        const Eigen::Vector3d dp = d - d.dot(u) * u, wp = w - w.dot(u) * u;
+        const double A = dp.squaredNorm(), B = wp.dot(dp);
+        const double disc = B * B - A * (wp.squaredNorm() - s.radius * s.radius);
+        double best = kInf;
+        if (A > kEps && disc >= 0) {
+          const double t = (-B - std::sqrt(disc)) / A;
+          const double along = (w + t * d).dot(u);
+          if (t > kEps && along >= 0 && along <= length) best = t;
+        }
+        return std::min({best, SphereHit(s.a, s.radius, o, d), SphereHit(s.b, s.radius, o, d)});
+      }
     }
     return kInf;
+  }
+
+  static double SphereHit(const Eigen::Vector3d& centre, double radius, const Eigen::Vector3d& o,
+                          const Eigen::Vector3d& d) {
+    const Eigen::Vector3d oc = o - centre;
+    const double b = oc.dot(d), c = oc.squaredNorm() - radius * radius;
+    const double disc = b * b - c;
+    if (disc < 0) return std::numeric_limits<double>::infinity();
+    const double t = -b - std::sqrt(disc);
+    return t > 1e-9 ? t : std::numeric_limits<double>::infinity();
   }
 
   std::vector<MiniShape> shapes_;

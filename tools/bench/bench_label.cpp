@@ -4,6 +4,7 @@
 // LabelFrame alone and with the COCO polygon/RLE conversion (PNG encoding is not included).
 //
 // usage: bench_label [--frames N] [--method hull|points] [--shape concave|convex]
+//                    [--thin-part-radius M]  (projection.thin_part_radius_m; 0 = no thin parts)
 #include "landmarker/export/polygon.h"
 #include "landmarker/export/rle.h"
 #include "landmarker/projection/frame_labeller.h"
@@ -11,6 +12,7 @@
 #include <omp.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <ctime>
 #include <cstdio>
 #include <cstring>
@@ -136,6 +138,7 @@ int main(int argc, char** argv) {
     if (!std::strcmp(argv[i], "--frames")) frames = std::atoi(argv[i + 1]);
     if (!std::strcmp(argv[i], "--method")) options.mask_method = argv[i + 1];
     if (!std::strcmp(argv[i], "--shape")) options.hull_shape = argv[i + 1];
+    if (!std::strcmp(argv[i], "--thin-part-radius")) options.thin_part_radius_m = std::atof(argv[i + 1]);
   }
   const double length = 400.0;
   auto t = std::chrono::steady_clock::now();

@@ -13,6 +13,7 @@
 #include "landmarker/core/point_cloud.h"
 #include "landmarker/io/landmarks_json.h"
 #include "landmarker/projection/map_index.h"
+#include "landmarker/projection/thin_parts.h"
 
 #include <Eigen/Core>
 
@@ -25,6 +26,7 @@ struct LandmarkCloud {
   std::vector<Eigen::Vector3f> points;  ///< map cloud local coordinates [m]
   std::vector<float> footprint;         ///< per point [m]
   std::vector<Eigen::Vector3f> normal;  ///< per point, unit or zero (see MapIndex)
+  ThinParts thin;                       ///< which points lie on thin parts (branches, arms)
   Eigen::Vector3f lo = Eigen::Vector3f::Zero();  ///< bounds [m]
   Eigen::Vector3f hi = Eigen::Vector3f::Zero();
   std::string source;                   ///< "clusters", "labels" or "cylinder"

@@ -57,6 +57,19 @@ struct ProjectionOptions {
   /// range noise pushes some outside it, so half a footprint fits best: on the simulated drive
   /// 0.5 gave mask IoU 0.78 against 0.75 for 1.0 and 0.71 for 1.5) [-].
   double point_extent = 0.5;
+  /// Hull masks take only a landmark's body; points on thin tilted parts (branches, lamp arms)
+  /// are drawn as segments between neighbours along their line, since a hull over them covers
+  /// the background between branch and trunk. Neighbourhood (of the landmark's own points) in
+  /// which a point's shape is judged; 0 = no thin parts [m].
+  double thin_part_radius_m = 0.3;
+  /// Thin part: largest spread of the neighbourhood across its main axis (square root of the
+  /// middle covariance eigenvalue) [m].
+  double thin_part_max_spread_m = 0.04;
+  /// Thin part: smallest ratio of the spread along the main axis to the spread across it [-].
+  double thin_part_min_elongation = 3.0;
+  /// Thin part: smallest angle of the main axis to vertical (thin vertical shafts hull well,
+  /// and drawn as segments they would lose width) [deg].
+  double thin_part_min_tilt_deg = 20.0;
   /// Concave hull: disc diameter in units of the landmark's projected point spacing [-].
   double concave_edge_factor = 4.0;
   /// Points method: closing kernel in units of the projected point spacing [-].
@@ -121,6 +134,19 @@ struct ProjectionOptions {
     v.Field("point_extent", point_extent,
             "side of the square each projected point covers in a mask, in footprints [-]",
             Bounds{0.0, 10.0});
+    v.Field("thin_part_radius_m", thin_part_radius_m,
+            "hull method: neighbourhood in which a landmark point is judged to lie on a thin "
+            "part (branch, arm), drawn as segments instead of hulled; 0 = off [m]",
+            Bounds{0.0, 5.0});
+    v.Field("thin_part_max_spread_m", thin_part_max_spread_m,
+            "thin part: largest spread of the neighbourhood across its main axis [m]",
+            Bounds{0.0, 1.0});
+    v.Field("thin_part_min_elongation", thin_part_min_elongation,
+            "thin part: smallest ratio of the spread along the axis to the spread across [-]",
+            Bounds{1.0, 100.0});
+    v.Field("thin_part_min_tilt_deg", thin_part_min_tilt_deg,
+            "thin part: smallest angle of the axis to vertical (vertical shafts are hulled) [deg]",
+            Bounds{0.0, 90.0});
     v.Field("concave_edge_factor", concave_edge_factor,
             "concave hull disc diameter in projected point spacings [-]", Bounds{1.0, 50.0});
     v.Field("closing_factor", closing_factor,
