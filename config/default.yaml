@@ -349,8 +349,10 @@ sim:
 # splat_scale or hole_fill_px; if thin poles behind things lose pixels, lower splat_scale.
 # depth_tolerance_* decide how far behind the nearest surface a point may be and still
 # count as visible. mask_method hull follows the outline of all the landmark's points (best
-# when the map saw it well), points only its visible points; min_area_px and
-# min_visible_fraction drop tiny or mostly hidden instances.
+# when the map saw it well), points only its visible points; thin tilted parts (branches,
+# lamp arms) are drawn as segments rather than hulled: if masks fill the space between
+# branches and trunk, lower thin_part_min_elongation; thin_part_radius_m 0 turns it off.
+# min_area_px and min_visible_fraction drop tiny or mostly hidden instances.
 projection:
   # ignore map points and landmarks further away [m]
   max_range_m: 80.0

@@ -18,8 +18,10 @@ struct ProjectionOptions {
       "splat_scale or hole_fill_px; if thin poles behind things lose pixels, lower splat_scale.\n"
       "depth_tolerance_* decide how far behind the nearest surface a point may be and still\n"
       "count as visible. mask_method hull follows the outline of all the landmark's points (best\n"
-      "when the map saw it well), points only its visible points; min_area_px and\n"
-      "min_visible_fraction drop tiny or mostly hidden instances.";
+      "when the map saw it well), points only its visible points; thin tilted parts (branches,\n"
+      "lamp arms) are drawn as segments rather than hulled: if masks fill the space between\n"
+      "branches and trunk, lower thin_part_min_elongation; thin_part_radius_m 0 turns it off.\n"
+      "min_area_px and min_visible_fraction drop tiny or mostly hidden instances.";
   /// Map points and landmarks further than this from the camera are ignored [m].
   double max_range_m = 80.0;
   /// Points closer than this in front of the camera are ignored (near plane) [m].
