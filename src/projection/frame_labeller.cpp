@@ -104,6 +104,16 @@ std::vector<float> SpreadDepth(const std::vector<float>& own, const Roi& roi, in
   return out;
 }
 
+// Sets the pixels of the square of half side `half` around `centre`, clipped to the mask.
+void FillSquare(BinaryMask& mask, const Eigen::Vector2f& centre, float half) {
+  int x0, x1, y0, y1;
+  SplatSpan(centre.x(), half, x0, x1);
+  SplatSpan(centre.y(), half, y0, y1);
+  for (int y = std::max(y0, 0); y <= std::min(y1, mask.height - 1); ++y) {
+    for (int x = std::max(x0, 0); x <= std::min(x1, mask.width - 1); ++x) mask.set(x, y);
+  }
+}
+
 // Draws the thin parts of a landmark into its mask: each thin point's square and a segment as
 // wide as the narrower square to each neighbour along its line (both projected).
 template <class HalfSide>
@@ -123,13 +133,7 @@ void DrawThinParts(LandmarkFrame& lf, const ThinParts& parts, const Eigen::Vecto
   };
   for (std::size_t i = 0; i < lf.points.size(); ++i) {
     if (!parts.thin[lf.cloud_index[i]]) continue;
-    int x0, x1, y0, y1;
-    const float h = square_half(i);
-    SplatSpan(lf.points[i].u - origin.x(), h, x0, x1);
-    SplatSpan(lf.points[i].v - origin.y(), h, y0, y1);
-    for (int y = std::max(y0, 0); y <= std::min(y1, lf.roi.h - 1); ++y) {
-      for (int x = std::max(x0, 0); x <= std::min(x1, lf.roi.w - 1); ++x) lf.mask.set(x, y);
-    }
+    FillSquare(lf.mask, Eigen::Vector2f(lf.points[i].u, lf.points[i].v) - origin, square_half(i));
   }
   for (const auto& [a, b] : parts.links) {
     const std::uint32_t i = projected[a], j = projected[b];
@@ -234,14 +238,7 @@ void ProcessLandmark(LandmarkFrame& lf, const LandmarkCloud& cloud, const Camera
     lf.mask = FillHoles(CloseColumns(slabs, static_cast<int>(std::ceil(row_gap))));
   } else {
     BinaryMask marks(lf.roi.w, lf.roi.h);
-    for (std::size_t n = 0; n < uv.size(); ++n) {
-      int mx0, mx1, my0, my1;
-      SplatSpan(uv[n].x(), half[n], mx0, mx1);
-      SplatSpan(uv[n].y(), half[n], my0, my1);
-      for (int y = std::max(my0, 0); y <= std::min(my1, lf.roi.h - 1); ++y) {
-        for (int x = std::max(mx0, 0); x <= std::min(mx1, lf.roi.w - 1); ++x) marks.set(x, y);
-      }
-    }
+    for (std::size_t n = 0; n < uv.size(); ++n) FillSquare(marks, uv[n], half[n]);
     lf.mask = CloseMask(marks, kernel);
   }
   if (split) DrawThinParts(lf, cloud.thin, origin, square_half);
