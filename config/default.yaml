@@ -352,6 +352,9 @@ sim:
 # when the map saw it well), points only its visible points; thin tilted parts (branches,
 # lamp arms) are drawn as segments rather than hulled: if masks fill the space between
 # branches and trunk, lower thin_part_min_elongation; thin_part_radius_m 0 turns it off.
+# Points from clusters or the cylinder grow into connected, non-planar map points above
+# grow_min_height_m (clusters miss branches); if masks spread into fences or bushes that
+# touch a landmark, lower grow_reach_m (0 turns growth off).
 # min_area_px and min_visible_fraction drop tiny or mostly hidden instances.
 projection:
   # ignore map points and landmarks further away [m]
@@ -410,6 +413,12 @@ projection:
   landmark_points: "auto"
   # cylinder rule: margin added to the radius and both ends [m]
   cylinder_margin_m: 0.2
+  # landmark points from clusters or the cylinder grow into connected map points up to this far (branches, crown edges detect missed); 0 = off [m]
+  grow_reach_m: 3.0
+  # growth: largest gap between connected map points [m]
+  grow_step_m: 0.2
+  # growth: only into points this high above the landmark's base (keeps ground, hedges, cars and weeds out) [m]
+  grow_min_height_m: 1.5
   # distorted cameras: keep points up to this factor x the image corners' normalised radius (and only where the distortion is monotonic) [-]
   distortion_radius_factor: 1.15
 

@@ -2,6 +2,7 @@
 
 #include "landmarker/core/error.h"
 #include "landmarker/core/log.h"
+#include "landmark_growth.h"
 
 #include <fmt/format.h>
 
@@ -190,6 +191,11 @@ LandmarkScene BuildLandmarkScene(const LandmarkSet& set, const PointCloud& map,
     clouds[k] = FromCylinder(scene.landmarks[k], index, options.cylinder_margin_m);
     if (scene.source != "cylinder") ++scene.fallbacks;
   }
+  GrowthOptions growth;
+  growth.reach_m = options.grow_reach_m;
+  growth.step_m = options.grow_step_m;
+  growth.min_height_m = options.grow_min_height_m;
+  GrowLandmarkClouds(clouds, scene.landmarks, index, growth);
   ThinPartOptions thin;
   thin.radius_m = options.mask_method == "hull" ? options.thin_part_radius_m : 0.0;  // hulls only
   thin.max_spread_m = options.thin_part_max_spread_m;

@@ -30,12 +30,14 @@ struct MiniShape {
 
 class MiniWorld {
  public:
-  void AddGround() { shapes_.push_back({MiniShape::kGround, {}, {}, 0, 0, 0}); }
+  // Unused corners are zero ({} would leave an Eigen vector uninitialised).
+  static inline const Eigen::Vector3d kZero = Eigen::Vector3d::Zero();
+  void AddGround() { shapes_.push_back({MiniShape::kGround, kZero, kZero, 0, 0, 0}); }
   void AddCylinder(const Eigen::Vector3d& base, double radius, double height, int instance) {
-    shapes_.push_back({MiniShape::kCylinder, base, {}, radius, height, instance});
+    shapes_.push_back({MiniShape::kCylinder, base, kZero, radius, height, instance});
   }
   void AddSphere(const Eigen::Vector3d& centre, double radius, int instance) {
-    shapes_.push_back({MiniShape::kSphere, centre, {}, radius, 0, instance});
+    shapes_.push_back({MiniShape::kSphere, centre, kZero, radius, 0, instance});
   }
   void AddBox(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, int instance) {
     shapes_.push_back({MiniShape::kBox, lo, hi, 0, 0, instance});

@@ -21,6 +21,9 @@ struct ProjectionOptions {
       "when the map saw it well), points only its visible points; thin tilted parts (branches,\n"
       "lamp arms) are drawn as segments rather than hulled: if masks fill the space between\n"
       "branches and trunk, lower thin_part_min_elongation; thin_part_radius_m 0 turns it off.\n"
+      "Points from clusters or the cylinder grow into connected, non-planar map points above\n"
+      "grow_min_height_m (clusters miss branches); if masks spread into fences or bushes that\n"
+      "touch a landmark, lower grow_reach_m (0 turns growth off).\n"
       "min_area_px and min_visible_fraction drop tiny or mostly hidden instances.";
   /// Map points and landmarks further than this from the camera are ignored [m].
   double max_range_m = 80.0;
@@ -91,6 +94,17 @@ struct ProjectionOptions {
   std::string landmark_points = "auto";
   /// Cylinder rule: margin added to the radius and to both ends [m].
   double cylinder_margin_m = 0.2;
+  /// Landmark points from clusters or the cylinder grow into the map points connected to them
+  /// (detect's clusters miss thin low branches and the lower edge of crowns; the cylinder of a
+  /// tree holds only its trunk): map points at most grow_step_m apart, at most grow_reach_m of
+  /// such steps from the landmark's own points, at least grow_min_height_m above its base
+  /// (ground, kerbs, hedges, parked cars and weeds at its foot stay out), not on a planar
+  /// surface (walls, roofs), in no other landmark's voxels. grow_reach_m = 0: no growth [m].
+  double grow_reach_m = 3.0;
+  /// Growth: largest gap between connected map points [m].
+  double grow_step_m = 0.2;
+  /// Growth: grown points stand at least this high above the landmark's base [m].
+  double grow_min_height_m = 1.5;
   /// Distorted cameras: accept points whose normalised radius is at most this factor times the
   /// radius of the image corners (and where the distortion polynomial is still monotonic) [-].
   double distortion_radius_factor = 1.15;
@@ -168,6 +182,16 @@ struct ProjectionOptions {
             {"auto", "clusters", "labels", "cylinder"});
     v.Field("cylinder_margin_m", cylinder_margin_m,
             "cylinder rule: margin added to the radius and both ends [m]", Bounds{0.0, 10.0});
+    v.Field("grow_reach_m", grow_reach_m,
+            "landmark points from clusters or the cylinder grow into connected map points up to "
+            "this far (branches, crown edges detect missed); 0 = off [m]",
+            Bounds{0.0, 20.0});
+    v.Field("grow_step_m", grow_step_m, "growth: largest gap between connected map points [m]",
+            Bounds{0.01, 2.0});
+    v.Field("grow_min_height_m", grow_min_height_m,
+            "growth: only into points this high above the landmark's base (keeps ground, hedges, "
+            "cars and weeds out) [m]",
+            Bounds{0.0, 20.0});
     v.Field("distortion_radius_factor", distortion_radius_factor,
             "distorted cameras: keep points up to this factor x the image corners' normalised "
             "radius (and only where the distortion is monotonic) [-]",

@@ -1,0 +1,107 @@
+#include "landmark_growth.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <unordered_map>
+#include <unordered_set>
+
+namespace landmarker {
+namespace {
+
+std::uint64_t CellKey(const Eigen::Vector3f& p, float cell, int dx = 0, int dy = 0, int dz = 0) {
+  const auto u = [](std::int64_t v) {
+    return static_cast<std::uint64_t>(v + (1 << 20)) & 0x1fffffu;
+  };
+  const auto c = [&](float v, int d) {
+    return static_cast<std::int64_t>(std::floor(v / cell)) + d;
+  };
+  return (u(c(p.x(), dx)) << 42) | (u(c(p.y(), dy)) << 21) | u(c(p.z(), dz));
+}
+
+// Voxels holding any landmark's points: the map points there are spoken for.
+constexpr float kOwnVoxel = 0.1f;
+
+bool Inside(const Eigen::Vector3f& p, const Eigen::Vector3f& lo, const Eigen::Vector3f& hi) {
+  return (p.array() >= lo.array()).all() && (p.array() <= hi.array()).all();
+}
+
+// The map points (indices into index.points) one landmark grows into.
+std::vector<std::uint32_t> GrowOne(const LandmarkCloud& cloud, const Landmark& landmark,
+                                   const MapIndex& index,
+                                   const std::unordered_set<std::uint64_t>& owned,
+                                   const GrowthOptions& o) {
+  const float step = static_cast<float>(o.step_m);
+  const int hops = static_cast<int>(std::ceil(o.reach_m / o.step_m - 1e-9));
+  const Eigen::Vector3f pad = Eigen::Vector3f::Constant(static_cast<float>(o.reach_m));
+  const Eigen::Vector3f lo = cloud.lo - pad, hi = cloud.hi + pad;
+  const float zmin = static_cast<float>(landmark.base.z() + o.min_height_m);
+
+  // Candidates in cubes of one step, each cube's points in index order.
+  std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> cubes;
+  for (const MapCell& cell : index.cells) {
+    if ((cell.lo.array() > hi.array()).any() || (cell.hi.array() < lo.array()).any()) continue;
+    for (std::uint32_t i = cell.begin; i < cell.end; ++i) {
+      const Eigen::Vector3f& p = index.points[i];
+      if (p.z() < zmin || !Inside(p, lo, hi) || owned.count(CellKey(p, kOwnVoxel))) continue;
+      if (index.normal[i].squaredNorm() > 0.0f) continue;  // planar: a wall, a roof, not a landmark
+      cubes[CellKey(p, step)].push_back(i);
+    }
+  }
+  if (cubes.empty()) return {};
+
+  // Breadth first from the landmark's own points: every point reached within `hops` steps.
+  std::unordered_set<std::uint32_t> taken;
+  std::vector<std::pair<Eigen::Vector3f, int>> queue;
+  queue.reserve(cloud.points.size());
+  for (const auto& p : cloud.points) queue.emplace_back(p, 0);
+  for (std::size_t q = 0; q < queue.size(); ++q) {
+    const Eigen::Vector3f p = queue[q].first;
+    const int hop = queue[q].second;
+    if (hop >= hops) continue;
+    for (int dx = -1; dx <= 1; ++dx) {
+      for (int dy = -1; dy <= 1; ++dy) {
+        for (int dz = -1; dz <= 1; ++dz) {
+          const auto it = cubes.find(CellKey(p, step, dx, dy, dz));
+          if (it == cubes.end()) continue;
+          for (std::uint32_t i : it->second) {
+            if ((index.points[i] - p).squaredNorm() > step * step) continue;
+            if (taken.insert(i).second) queue.emplace_back(index.points[i], hop + 1);
+          }
+        }
+      }
+    }
+  }
+  std::vector<std::uint32_t> grown(taken.begin(), taken.end());
+  std::sort(grown.begin(), grown.end());
+  return grown;
+}
+
+}  // namespace
+
+void GrowLandmarkClouds(std::vector<LandmarkCloud>& clouds, const std::vector<Landmark>& landmarks,
+                        const MapIndex& index, const GrowthOptions& options) {
+  if (options.reach_m <= 0.0 || options.step_m <= 0.0) return;
+  std::unordered_set<std::uint64_t> owned;
+  for (const auto& cloud : clouds) {
+    for (const auto& p : cloud.points) owned.insert(CellKey(p, kOwnVoxel));
+  }
+  std::vector<std::vector<std::uint32_t>> grown(clouds.size());
+#pragma omp parallel for schedule(dynamic, 1)
+  for (std::size_t k = 0; k < clouds.size(); ++k) {
+    if (clouds[k].points.empty() || clouds[k].source == "labels") continue;
+    grown[k] = GrowOne(clouds[k], landmarks[k], index, owned, options);
+  }
+  for (std::size_t k = 0; k < clouds.size(); ++k) {
+    LandmarkCloud& cloud = clouds[k];
+    for (std::uint32_t i : grown[k]) {
+      cloud.points.push_back(index.points[i]);
+      cloud.footprint.push_back(index.footprint[i]);
+      cloud.normal.push_back(index.normal[i]);
+      cloud.lo = cloud.lo.cwiseMin(index.points[i]);
+      cloud.hi = cloud.hi.cwiseMax(index.points[i]);
+    }
+  }
+}
+
+}  // namespace landmarker

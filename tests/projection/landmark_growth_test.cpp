@@ -1,0 +1,193 @@
+// Known answers of landmark point growth (projection.grow_*) through BuildLandmarkScene: a tree
+// given by its trunk (as a landmarks.json from a survey or from labels would give it) grows into
+// its branch and crown as far as the reach; the ground, a car parked against the trunk, a facade
+// behind a pole and other landmarks' points stay out; labelled landmarks do not grow.
+#include "landmarker/projection/landmark_points.h"
+#include "mini_world.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <random>
+#include <tuple>
+
+namespace landmarker {
+namespace {
+
+using test::MiniWorld;
+
+constexpr int kTree = 1;
+constexpr int kPole = 2;
+const Eigen::Vector3d kTreeBase(10, 0, 0);
+const Eigen::Vector3d kPoleBase(10, 4, 0);
+
+// Instance id of a map point (high 16 bits of its label).
+int InstanceOf(const PointCloud& map, std::size_t i) {
+  return static_cast<int>(map.label[i] >> 16);
+}
+
+struct Street {
+  PointCloud map;
+  LandmarkSet landmarks;
+};
+
+// Ground; a tree (trunk, one rising branch, a crown wider than any trunk cylinder); a car parked
+// 0.15 m from the trunk; a pole in front of a facade. The landmarks list the tree by its trunk
+// only.
+Street MakeStreet() {
+  MiniWorld w;
+  w.AddGround();
+  w.AddCylinder(kTreeBase, 0.2, 3.0, kTree);
+  w.AddCapsule(kTreeBase + Eigen::Vector3d(0, 0.15, 1.8),
+               kTreeBase + Eigen::Vector3d(-0.3, 1.3, 2.8), 0.03, kTree);
+  // The crown as leaf clumps: a scattered volume (a smooth sphere would be a planar surface,
+  // which growth does not enter).
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (int n = 0; n < 120;) {
+    const Eigen::Vector3d d(unit(rng), unit(rng), unit(rng));
+    if (d.norm() > 1.0) continue;
+    w.AddSphere(kTreeBase + Eigen::Vector3d(0, 0, 4.0) + 1.25 * d, 0.15, kTree);
+    ++n;
+  }
+  // A facade 0.1 m behind the pole: planar, so the pole does not grow into it.
+  w.AddBox(kPoleBase + Eigen::Vector3d(0.18, -3.0, 0.0), kPoleBase + Eigen::Vector3d(0.5, 3.0, 6.0),
+           0);
+  w.AddBox(kTreeBase + Eigen::Vector3d(-1.0, -2.5, 0.0),
+           kTreeBase + Eigen::Vector3d(1.0, -0.35, 1.4), 0);
+  w.AddCylinder(kPoleBase, 0.08, 4.0, kPole);
+  Street s;
+  for (double x : {2.0, 5.0, 8.0}) w.Scan({x, 1.0, 1.73}, -80, 80, 0.3, -24, 26, 0.5, 40.0, s.map);
+  Landmark tree;
+  tree.id = kTree;
+  tree.class_name = "tree";
+  tree.base = kTreeBase;
+  tree.centroid = kTreeBase + Eigen::Vector3d(0, 0, 2.5);
+  tree.height = 5.4;
+  tree.diameter = 0.4;
+  Landmark pole = tree;
+  pole.id = kPole;
+  pole.class_name = "pole";
+  pole.base = kPoleBase;
+  pole.centroid = kPoleBase + Eigen::Vector3d(0, 0, 2.0);
+  pole.height = 4.0;
+  pole.diameter = 0.16;
+  s.landmarks.landmarks = {tree, pole};
+  return s;
+}
+
+// The map's own instance id at each of `points` (they are map points: look them up exactly).
+std::vector<int> InstancesOf(const PointCloud& map, const std::vector<Eigen::Vector3f>& points) {
+  std::map<std::tuple<float, float, float>, int> by_point;
+  for (std::size_t i = 0; i < map.size(); ++i) {
+    const Eigen::Vector3f& p = map.points[i];
+    by_point.emplace(std::make_tuple(p.x(), p.y(), p.z()), InstanceOf(map, i));
+  }
+  std::vector<int> out;
+  for (const auto& p : points) {
+    const auto it = by_point.find(std::make_tuple(p.x(), p.y(), p.z()));
+    out.push_back(it == by_point.end() ? -1 : it->second);
+  }
+  return out;
+}
+
+ProjectionOptions Cylinder(double reach) {
+  ProjectionOptions o;
+  o.landmark_points = "cylinder";
+  o.cylinder_margin_m = 0.05;  // the car's side stays outside the trunk's cylinder
+  o.grow_reach_m = reach;
+  return o;
+}
+
+LandmarkScene Build(const Street& s, const ProjectionOptions& o) {
+  const MapIndex index = BuildMapIndex(s.map, o);
+  return BuildLandmarkScene(s.landmarks, s.map, index, nullptr, o);
+}
+
+double RadiusFromTrunk(const Eigen::Vector3f& p) {
+  return std::hypot(p.x() - kTreeBase.x(), p.y() - kTreeBase.y());
+}
+
+TEST(LandmarkGrowth, ATreeGivenByItsTrunkGrowsIntoItsBranchAndCrownOnly) {
+  const Street s = MakeStreet();
+  ASSERT_GT(s.map.size(), 10000u);
+  std::size_t tree_points_high = 0;  // the tree's map points above the growth height
+  for (std::size_t i = 0; i < s.map.size(); ++i) {
+    if (InstanceOf(s.map, i) == kTree && s.map.points[i].z() >= 1.5f) ++tree_points_high;
+  }
+
+  const LandmarkScene bare = Build(s, Cylinder(0.0));
+  for (const auto& p : bare.clouds[0].points) EXPECT_LE(RadiusFromTrunk(p), 0.26);
+
+  const LandmarkScene grown = Build(s, Cylinder(3.0));
+  const LandmarkCloud& tree = grown.clouds[0];
+  const std::size_t own = bare.clouds[0].points.size();  // grown points follow the own ones
+  ASSERT_GT(tree.points.size(), own + 500);
+  // Everything it took is the tree's: no ground, car, facade or pole point.
+  const std::vector<Eigen::Vector3f> taken(tree.points.begin() + static_cast<std::ptrdiff_t>(own),
+                                           tree.points.end());
+  const std::vector<int> ids = InstancesOf(s.map, taken);
+  for (std::size_t n = 0; n < ids.size(); ++n) {
+    EXPECT_EQ(ids[n], kTree) << "point " << taken[n].transpose();
+  }
+  std::size_t high = 0;
+  for (const auto& p : tree.points) high += p.z() >= 1.5f ? 1 : 0;
+  // ... and most of the tree above 1.5 m (the clumps that touch the branch, the trunk or each
+  // other; a few hang apart).
+  EXPECT_GE(high, static_cast<std::size_t>(0.75 * tree_points_high));
+  ASSERT_EQ(tree.footprint.size(), tree.points.size());
+  ASSERT_EQ(tree.normal.size(), tree.points.size());
+  EXPECT_GT(tree.hi.y(), 1.0f);  // bounds follow the grown points (branch and crown)
+}
+
+TEST(LandmarkGrowth, GrowthStopsAtItsReach) {
+  // Every grown point is within the reach plus one step of an own point, and own points lie in
+  // the trunk's cylinder (radius 0.25 m): with a reach of 0.5 m nothing further than 0.95 m from
+  // the trunk's axis, with 3 m the branch's tip (1.3 m out) and crown clumps beyond.
+  const Street s = MakeStreet();
+  const LandmarkScene near = Build(s, Cylinder(0.5)), far = Build(s, Cylinder(3.0));
+  double short_reach = 0.0, long_reach = 0.0;
+  for (const auto& p : near.clouds[0].points)
+    short_reach = std::max(short_reach, RadiusFromTrunk(p));
+  for (const auto& p : far.clouds[0].points) long_reach = std::max(long_reach, RadiusFromTrunk(p));
+  EXPECT_GT(short_reach, 0.5);
+  EXPECT_LE(short_reach, 0.25 + 0.5 + 0.2);
+  EXPECT_GT(long_reach, 1.2);
+}
+
+TEST(LandmarkGrowth, OtherLandmarksKeepTheirPointsAndLabelledLandmarksDoNotGrow) {
+  const Street s = MakeStreet();
+  const LandmarkScene grown = Build(s, Cylinder(3.0));
+  const LandmarkScene bare = Build(s, Cylinder(0.0));
+  const auto& pole = grown.clouds[1].points;
+  const std::vector<Eigen::Vector3f> taken(
+      pole.begin() + static_cast<std::ptrdiff_t>(bare.clouds[1].points.size()), pole.end());
+  for (int id : InstancesOf(s.map, taken)) EXPECT_EQ(id, kPole);  // not the facade behind it
+  // The tree grew into none of the pole's points.
+  for (const auto& p : grown.clouds[0].points)
+    EXPECT_GT((p - kPoleBase.cast<float>()).head<2>().norm(), 0.3f);
+
+  ProjectionOptions labels = Cylinder(3.0);
+  labels.landmark_points = "labels";
+  ProjectionOptions labels_bare = labels;
+  labels_bare.grow_reach_m = 0.0;
+  const LandmarkScene a = Build(s, labels), b = Build(s, labels_bare);
+  ASSERT_EQ(a.clouds.size(), b.clouds.size());
+  for (std::size_t k = 0; k < a.clouds.size(); ++k) {
+    EXPECT_EQ(a.clouds[k].points.size(), b.clouds[k].points.size());
+  }
+}
+
+TEST(LandmarkGrowth, IsDeterministic) {
+  const Street s = MakeStreet();
+  const LandmarkScene a = Build(s, Cylinder(3.0)), b = Build(s, Cylinder(3.0));
+  ASSERT_EQ(a.clouds[0].points.size(), b.clouds[0].points.size());
+  for (std::size_t n = 0; n < a.clouds[0].points.size(); ++n) {
+    EXPECT_EQ(a.clouds[0].points[n], b.clouds[0].points[n]);
+  }
+}
+
+}  // namespace
+}  // namespace landmarker
