@@ -207,6 +207,34 @@ stitching:
   # a near-vertical fragment also joins a wider one above it (a shaft under its sign board, a trunk under its crown)
   any_shape_above: true
 
+# stem splitting of wide clusters (a pole beside a tree, a sign post under a crown): in the
+# slice slice_low..slice_high above a cluster's lowest point, xy cells whose points span
+# min_span of the slice's height are stem cells; connected stem cells no wider than
+# max_stem_width form a stem. A cluster with two or more stems at least min_separation
+# apart is split, each point going to the stem nearest along the cluster's points. Raise
+# slice_low above the weeds and kerbs at the foot; lower max_stem_width if bushes split off.
+stems:
+  # split wide clusters that stand on two or more stems
+  enabled: true
+  # only clusters at least this wide in x or y are looked at [m]
+  min_cluster_width: 0.6
+  # ... and at least this tall (lower ones' stems are shrubs) [m]
+  min_cluster_height: 2.5
+  # the slice starts this far above the cluster's lowest point [m]
+  slice_low: 0.6
+  # the slice ends this far above the cluster's lowest point [m]
+  slice_high: 1.6
+  # edge of the slice's xy cells [m]
+  cell: 0.1
+  # a stem cell's points span at least this share of the slice's height [0-1]
+  min_span: 0.6
+  # a stem is at most this wide in x and y [m]
+  max_stem_width: 0.8
+  # two stems' centres are at least this far apart [m]
+  min_separation: 0.6
+  # a stem has at least this many slice points
+  min_stem_points: 10
+
 # per-cluster geometry: the local ground is a low percentile of the map's z in a ring
 # around the cluster's base (the DoN step removed the ground under it). Lower the
 # percentiles on maps with much clutter near the ground, raise them with noise below it.

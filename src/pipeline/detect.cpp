@@ -78,6 +78,7 @@ std::vector<std::string> DetectionOptions::Check() {
   add("clustering", segmentation.clustering.Check());
   add("columns", CheckFields(segmentation.columns));
   add("stitching", CheckFields(segmentation.stitching));
+  add("stems", segmentation.stems.Check());
   add("geometry", CheckFields(segmentation.geometry));
   add("rules", CheckFields(rules));
   add("detect", CheckFields(detect));

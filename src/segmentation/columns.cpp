@@ -1,6 +1,7 @@
 #include "landmarker/segmentation/columns.h"
 
 #include "landmarker/segmentation/clustering.h"
+#include "split_each.h"
 
 #include <algorithm>
 #include <cmath>
@@ -147,19 +148,9 @@ std::vector<std::vector<std::uint32_t>> SplitColumns(
     const std::vector<std::vector<std::uint32_t>>& clusters, double tolerance,
     const ColumnOptions& options) {
   if (!options.enabled) return clusters;
-  std::vector<std::vector<std::vector<std::uint32_t>>> parts(clusters.size());
-#pragma omp parallel for schedule(dynamic, 1)
-  for (std::int64_t c = 0; c < static_cast<std::int64_t>(clusters.size()); ++c) {
-    const auto k = static_cast<std::size_t>(c);
-    if (clusters[k].empty()) continue;
-    parts[k] = SplitOne(points, clusters[k], tolerance, options);
-  }
-  std::vector<std::vector<std::uint32_t>> out;
-  for (auto& p : parts) {
-    for (auto& piece : p) out.push_back(std::move(piece));
-  }
-  std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.front() < b.front(); });
-  return out;
+  return seg::SplitEach(clusters, [&](const std::vector<std::uint32_t>& cluster) {
+    return SplitOne(points, cluster, tolerance, options);
+  });
 }
 
 }  // namespace landmarker

@@ -88,12 +88,18 @@ SegmentationResult Segment(const PointCloud& map, const SegmentationOptions& opt
   if (options.stitching.enabled) {
     const std::size_t before = clusters.size();
     clusters = StitchClusters(inliers, clusters, options.stitching);
-    std::erase_if(clusters, [&](const auto& c) {
-      const auto size = static_cast<std::int64_t>(c.size());
-      return size < options.clustering.min_points || size > options.clustering.max_points;
-    });
     report("stitching", clock.Lap(), before, clusters.size());
   }
+  if (options.stems.enabled) {
+    const std::size_t before = clusters.size();
+    clusters = SplitStems(inliers, clusters, options.clustering.tolerance, options.stems);
+    report("stems", clock.Lap(), before, clusters.size());
+  }
+  // Size limits apply to the final clusters (stitching let small fragments through).
+  std::erase_if(clusters, [&](const auto& c) {
+    const auto size = static_cast<std::int64_t>(c.size());
+    return size < options.clustering.min_points || size > options.clustering.max_points;
+  });
 
   const MapContext context(inliers, {}, options.geometry);
   result.clusters.resize(clusters.size());

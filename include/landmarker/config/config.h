@@ -37,6 +37,7 @@ struct Config {
   ClusteringOptions clustering;
   ColumnOptions columns;
   StitchingOptions stitching;
+  StemOptions stems;
   ClusterGeometryOptions geometry;
   RuleOptions rules;
   DetectOptions detect;
@@ -90,6 +91,7 @@ struct Config {
               [&](FieldVisitor& s) { columns.Visit(s); });
     v.Section("stitching", StitchingOptions::kSectionDoc,
               [&](FieldVisitor& s) { stitching.Visit(s); });
+    v.Section("stems", StemOptions::kSectionDoc, [&](FieldVisitor& s) { stems.Visit(s); });
     v.Section("geometry", ClusterGeometryOptions::kSectionDoc,
               [&](FieldVisitor& s) { geometry.Visit(s); });
     v.Section("rules", RuleOptions::kSectionDoc,
