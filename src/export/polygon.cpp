@@ -20,7 +20,7 @@ struct Corner {
 // Boundary edges on the pixel-corner grid of a box, directed so the mask is on the right.
 class EdgeGrid {
  public:
-  EdgeGrid(int w, int h) : w_(w), h_(h), out_(static_cast<std::size_t>(w + 1) * (h + 1), 0),
+  EdgeGrid(int w, int h) : w_(w), out_(static_cast<std::size_t>(w + 1) * (h + 1), 0),
                            visited_(out_.size(), 0) {}
   void Add(int x, int y, int dir) { out_[Index(x, y)] |= static_cast<std::uint8_t>(1 << dir); }
   bool Has(int x, int y, int dir) const { return out_[Index(x, y)] & (1 << dir); }
@@ -39,7 +39,7 @@ class EdgeGrid {
 
  private:
   std::size_t Index(int x, int y) const { return static_cast<std::size_t>(y) * (w_ + 1) + x; }
-  int w_, h_;
+  int w_;  // the grid has (w_ + 1) x (h + 1) corners
   std::vector<std::uint8_t> out_, visited_;
 };
 

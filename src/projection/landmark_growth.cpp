@@ -1,5 +1,7 @@
 #include "landmark_growth.h"
 
+#include "landmarker/core/cell_key.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -8,16 +10,6 @@
 
 namespace landmarker {
 namespace {
-
-std::uint64_t CellKey(const Eigen::Vector3f& p, float cell, int dx = 0, int dy = 0, int dz = 0) {
-  const auto u = [](std::int64_t v) {
-    return static_cast<std::uint64_t>(v + (1 << 20)) & 0x1fffffu;
-  };
-  const auto c = [&](float v, int d) {
-    return static_cast<std::int64_t>(std::floor(v / cell)) + d;
-  };
-  return (u(c(p.x(), dx)) << 42) | (u(c(p.y(), dy)) << 21) | u(c(p.z(), dz));
-}
 
 // Voxels holding any landmark's points: the map points there are spoken for.
 constexpr float kOwnVoxel = 0.1f;
@@ -43,9 +35,9 @@ std::vector<std::uint32_t> GrowOne(const LandmarkCloud& cloud, const Landmark& l
     if ((cell.lo.array() > hi.array()).any() || (cell.hi.array() < lo.array()).any()) continue;
     for (std::uint32_t i = cell.begin; i < cell.end; ++i) {
       const Eigen::Vector3f& p = index.points[i];
-      if (p.z() < zmin || !Inside(p, lo, hi) || owned.count(CellKey(p, kOwnVoxel))) continue;
+      if (p.z() < zmin || !Inside(p, lo, hi) || owned.count(CellKeyOf(p, kOwnVoxel))) continue;
       if (index.normal[i].squaredNorm() > 0.0f) continue;  // planar: a wall, a roof, not a landmark
-      cubes[CellKey(p, step)].push_back(i);
+      cubes[CellKeyOf(p, step)].push_back(i);
     }
   }
   if (cubes.empty()) return {};
@@ -62,7 +54,7 @@ std::vector<std::uint32_t> GrowOne(const LandmarkCloud& cloud, const Landmark& l
     for (int dx = -1; dx <= 1; ++dx) {
       for (int dy = -1; dy <= 1; ++dy) {
         for (int dz = -1; dz <= 1; ++dz) {
-          const auto it = cubes.find(CellKey(p, step, dx, dy, dz));
+          const auto it = cubes.find(CellKeyOf(p, step, dx, dy, dz));
           if (it == cubes.end()) continue;
           for (std::uint32_t i : it->second) {
             if ((index.points[i] - p).squaredNorm() > step * step) continue;
@@ -84,7 +76,7 @@ void GrowLandmarkClouds(std::vector<LandmarkCloud>& clouds, const std::vector<La
   if (options.reach_m <= 0.0 || options.step_m <= 0.0) return;
   std::unordered_set<std::uint64_t> owned;
   for (const auto& cloud : clouds) {
-    for (const auto& p : cloud.points) owned.insert(CellKey(p, kOwnVoxel));
+    for (const auto& p : cloud.points) owned.insert(CellKeyOf(p, kOwnVoxel));
   }
   std::vector<std::vector<std::uint32_t>> grown(clouds.size());
 #pragma omp parallel for schedule(dynamic, 1)

@@ -1,5 +1,7 @@
 #include "landmarker/projection/thin_parts.h"
 
+#include "landmarker/core/cell_key.h"
+
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
@@ -17,7 +19,7 @@ class CubeGrid {
  public:
   CubeGrid(const std::vector<Eigen::Vector3f>& points, float side) : side_(side) {
     std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(points.size());
-    for (std::uint32_t i = 0; i < points.size(); ++i) keyed[i] = {Key(Cube(points[i])), i};
+    for (std::uint32_t i = 0; i < points.size(); ++i) keyed[i] = {CellKey(Cube(points[i])), i};
     std::sort(keyed.begin(), keyed.end());  // by cube, then by index: deterministic
     sorted_.reserve(points.size());
     index_.reserve(points.size());
@@ -39,7 +41,7 @@ class CubeGrid {
     for (int dx = -1; dx <= 1; ++dx) {
       for (int dy = -1; dy <= 1; ++dy) {
         for (int dz = -1; dz <= 1; ++dz) {
-          const auto it = runs_.find(Key(c + Eigen::Vector3i(dx, dy, dz)));
+          const auto it = runs_.find(CellKey(c + Eigen::Vector3i(dx, dy, dz)));
           if (it == runs_.end()) continue;
           for (std::uint32_t n = it->second.first; n < it->second.second; ++n) {
             const Eigen::Vector3f d = sorted_[n] - p;
@@ -53,10 +55,6 @@ class CubeGrid {
  private:
   Eigen::Vector3i Cube(const Eigen::Vector3f& p) const {
     return (p / side_).array().floor().cast<int>();
-  }
-  static std::uint64_t Key(const Eigen::Vector3i& c) {
-    const auto u = [](int v) { return static_cast<std::uint64_t>(v + (1 << 20)) & 0x1fffffu; };
-    return (u(c.x()) << 42) | (u(c.y()) << 21) | u(c.z());
   }
 
   float side_;

@@ -1,5 +1,6 @@
 #include "landmarker/segmentation/stems.h"
 
+#include "landmarker/core/cell_key.h"
 #include "landmarker/core/log.h"
 #include "split_each.h"
 
@@ -136,7 +137,7 @@ class ClusterCells {
     for (std::uint32_t i : cluster) origin_ = origin_.cwiseMin(points[i]);
     items_.reserve(cluster.size());
     for (std::size_t k = 0; k < cluster.size(); ++k) {
-      items_.emplace_back(Key(Coords(points[cluster[k]])), static_cast<std::uint32_t>(k));
+      items_.emplace_back(CellKey(Coords(points[cluster[k]])), static_cast<std::uint32_t>(k));
     }
     std::sort(items_.begin(), items_.end());
   }
@@ -151,8 +152,7 @@ class ClusterCells {
       for (int dy = -1; dy <= 1; ++dy) {
         for (int dz = -1; dz <= 1; ++dz) {
           const Eigen::Vector3i n = c + Eigen::Vector3i(dx, dy, dz);
-          if ((n.array() < 0).any()) continue;
-          const std::uint64_t key = Key(n);
+          const std::uint64_t key = CellKey(n);
           auto it = std::lower_bound(items_.begin(), items_.end(), std::make_pair(key, 0u));
           for (; it != items_.end() && it->first == key; ++it) {
             const float d2 = (points_[cluster_[it->second]] - p).squaredNorm();
@@ -165,11 +165,7 @@ class ClusterCells {
 
  private:
   Eigen::Vector3i Coords(const Eigen::Vector3f& p) const {
-    return ((p - origin_).cast<double>() / link_).array().floor().cast<int>().cwiseMin((1 << 21) - 2);
-  }
-  static std::uint64_t Key(const Eigen::Vector3i& c) {
-    return (static_cast<std::uint64_t>(c.x()) << 42) | (static_cast<std::uint64_t>(c.y()) << 21) |
-           static_cast<std::uint64_t>(c.z());
+    return ((p - origin_).cast<double>() / link_).array().floor().cast<int>();
   }
 
   const std::vector<Eigen::Vector3f>& points_;

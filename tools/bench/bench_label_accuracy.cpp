@@ -22,6 +22,7 @@
 // landmark id in the high 16 bits) into a map (first point per 5 cm voxel), so that labelling
 // can take each landmark's exact points (projection.landmark_points = labels) and the
 // projection step is measured apart from how well a rule finds the landmark's points.
+#include "landmarker/core/cell_key.h"
 #include "landmarker/dataset/drive.h"
 #include "landmarker/export/coco.h"
 #include "landmarker/io/cloud_io.h"
@@ -52,15 +53,16 @@ namespace {
 class MapOccupancy {
  public:
   MapOccupancy(const PointCloud& map, double reach) : reach_(reach), origin_(map.origin) {
-    for (const auto& p : map.points) cells_[Key(p.cast<double>())].push_back(p);
+    for (const auto& p : map.points) cells_[CellKeyOf(Eigen::Vector3d(p.cast<double>()), reach_)].push_back(p);
   }
   bool Near(const Eigen::Vector3d& p_local) const {
-    const auto [x, y, z] = Cell(p_local);
+    const std::int64_t x = CellOf(p_local.x(), reach_), y = CellOf(p_local.y(), reach_),
+                       z = CellOf(p_local.z(), reach_);
     const Eigen::Vector3f q = p_local.cast<float>();
     for (int dx = -1; dx <= 1; ++dx) {
       for (int dy = -1; dy <= 1; ++dy) {
         for (int dz = -1; dz <= 1; ++dz) {
-          const auto it = cells_.find(Pack(x + dx, y + dy, z + dz));
+          const auto it = cells_.find(CellKey(x + dx, y + dy, z + dz));
           if (it == cells_.end()) continue;
           for (const auto& m : it->second) {
             if ((m - q).squaredNorm() <= reach_ * reach_) return true;
@@ -73,18 +75,6 @@ class MapOccupancy {
   const Eigen::Vector3d& origin() const { return origin_; }
 
  private:
-  std::tuple<std::int64_t, std::int64_t, std::int64_t> Cell(const Eigen::Vector3d& p) const {
-    return {static_cast<std::int64_t>(std::floor(p.x() / reach_)), static_cast<std::int64_t>(std::floor(p.y() / reach_)),
-            static_cast<std::int64_t>(std::floor(p.z() / reach_))};
-  }
-  static std::uint64_t Pack(std::int64_t x, std::int64_t y, std::int64_t z) {
-    const auto u = [](std::int64_t v) { return static_cast<std::uint64_t>(v + (1 << 20)) & 0x1fffff; };
-    return (u(x) << 42) | (u(y) << 21) | u(z);
-  }
-  std::uint64_t Key(const Eigen::Vector3d& p) const {
-    const auto [x, y, z] = Cell(p);
-    return Pack(x, y, z);
-  }
   double reach_;
   Eigen::Vector3d origin_;
   std::unordered_map<std::uint64_t, std::vector<Eigen::Vector3f>> cells_;
@@ -211,8 +201,7 @@ int MakeLabelledMap(const fs::path& drive_path, const fs::path& out) {
       const double dt = cloud.has_time() ? cloud.time[i] : 0.0;
       const auto pose = MapFromLidarAt(drive, scan.stamp_ns + static_cast<std::int64_t>(dt * 1e9));
       const Eigen::Vector3d p = (pose ? *pose : *map_from_lidar) * (cloud.origin + cloud.points[i].cast<double>());
-      const auto q = [&](double v) { return static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(v / voxel)) + (1 << 20)) & 0x1fffff; };
-      if (!taken.insert((q(p.x()) << 42) | (q(p.y()) << 21) | q(p.z())).second) continue;
+      if (!taken.insert(CellKeyOf(p, voxel)).second) continue;
       map.points.push_back(p.cast<float>());
       map.label.push_back(cloud.label[i]);
     }
