@@ -39,6 +39,10 @@ std::vector<Stem> StemsOf(const std::vector<Eigen::Vector3f>& points,
   if ((hi - lo).head<2>().maxCoeff() < o.min_cluster_width || hi.z() - lo.z() < o.min_cluster_height) {
     return {};
   }
+  // Far larger than any street scene's cluster; keeps the cell coordinates of ClusterCells
+  // (cells of the clustering tolerance, >= 1 cm) well inside their 21 bits.
+  constexpr float kMaxExtent = 10000.0f;
+  if ((hi - lo).maxCoeff() > kMaxExtent) return {};
 
   const float z0 = lo.z() + static_cast<float>(o.slice_low);
   const float z1 = lo.z() + static_cast<float>(o.slice_high);

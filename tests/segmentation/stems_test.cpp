@@ -196,6 +196,15 @@ TEST(Stems, LowClustersAndCloseStemsAreLeftWhole) {
   EXPECT_TRUE(FindStems(close, All(close), o).empty());
 }
 
+TEST(Stems, AClusterSpanningKilometresIsLeftWhole) {
+  // Two posts under a board, and a stray point 20 km away in the same (bad) cluster.
+  Range left;
+  auto points = TwoPostSign(1.0, 2.8, left);
+  points.emplace_back(20000.0f, 0.0f, 1.0f);
+  EXPECT_TRUE(FindStems(points, All(points)).empty());
+  EXPECT_EQ(SplitStems(points, {All(points)}, 0.01).size(), 1u);
+}
+
 TEST(Stems, AStitchedOnFragmentGoesToTheStemNearestInXy) {
   PoleBesideTree s = PoleAndTree();
   // A piece of the pole's top, 1 m above the rest: joined by stitching, not by any path.
