@@ -19,8 +19,6 @@ namespace landmarker {
 namespace fs = std::filesystem;
 namespace {
 
-constexpr double kDegToRad = M_PI / 180.0;
-
 bool IsDriveFolder(const fs::path& p) {
   return fs::is_directory(p / "velodyne_points") || fs::is_directory(p / "oxts") ||
          fs::is_directory(p / "image_00") || fs::is_directory(p / "image_02");

@@ -202,7 +202,9 @@ std::vector<std::vector<std::uint32_t>> SplitOne(const std::vector<Eigen::Vector
     }
   }
   while (!queue.empty()) {
-    const auto [d, k] = queue.top();
+    // Plain variables: lambdas may not capture structured bindings before C++20 in clang.
+    const float d = queue.top().first;
+    const std::uint32_t k = queue.top().second;
     queue.pop();
     if (d > dist[k]) continue;
     cells.ForEachNeighbour(k, [&](std::uint32_t n, float step) {
