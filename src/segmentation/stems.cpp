@@ -1,6 +1,7 @@
 #include "landmarker/segmentation/stems.h"
 
 #include "landmarker/core/cell_key.h"
+#include "landmarker/core/cube_grid.h"
 #include "landmarker/core/log.h"
 #include "split_each.h"
 
@@ -39,8 +40,8 @@ std::vector<Stem> StemsOf(const std::vector<Eigen::Vector3f>& points,
   if ((hi - lo).head<2>().maxCoeff() < o.min_cluster_width || hi.z() - lo.z() < o.min_cluster_height) {
     return {};
   }
-  // Far larger than any street scene's cluster; keeps the cell coordinates of ClusterCells
-  // (cells of the clustering tolerance, >= 1 cm) well inside their 21 bits.
+  // Far larger than any street scene's cluster; keeps the cell coordinates of the path search
+  // (cubes of the clustering tolerance, >= 1 cm) well inside their 21 bits.
   constexpr float kMaxExtent = 10000.0f;
   if ((hi - lo).maxCoeff() > kMaxExtent) return {};
 
@@ -50,8 +51,7 @@ std::vector<Stem> StemsOf(const std::vector<Eigen::Vector3f>& points,
   for (std::uint32_t i : cluster) {
     const Eigen::Vector3f& p = points[i];
     if (p.z() < z0 || p.z() > z1) continue;
-    SliceCell& c = cells[{static_cast<std::int64_t>(std::floor(p.x() / o.cell)),
-                          static_cast<std::int64_t>(std::floor(p.y() / o.cell))}];
+    SliceCell& c = cells[{CellOf<double>(p.x(), o.cell), CellOf<double>(p.y(), o.cell)}];
     c.z_lo = std::min(c.z_lo, p.z());
     c.z_hi = std::max(c.z_hi, p.z());
     c.points.push_back(i);
@@ -131,54 +131,6 @@ std::vector<Stem> StemsOf(const std::vector<Eigen::Vector3f>& points,
   return stems;
 }
 
-/// Sorted cell index of one cluster's points for radius queries (cells of edge `link`).
-class ClusterCells {
- public:
-  ClusterCells(const std::vector<Eigen::Vector3f>& points, const std::vector<std::uint32_t>& cluster,
-               double link)
-      : points_(points), cluster_(cluster), link_(link) {
-    origin_ = points[cluster[0]];
-    for (std::uint32_t i : cluster) origin_ = origin_.cwiseMin(points[i]);
-    items_.reserve(cluster.size());
-    for (std::size_t k = 0; k < cluster.size(); ++k) {
-      items_.emplace_back(CellKey(Coords(points[cluster[k]])), static_cast<std::uint32_t>(k));
-    }
-    std::sort(items_.begin(), items_.end());
-  }
-
-  /// Calls f(k, distance) for every cluster position k within `link` of position `at`.
-  template <class F>
-  void ForEachNeighbour(std::uint32_t at, F&& f) const {
-    const Eigen::Vector3f& p = points_[cluster_[at]];
-    const Eigen::Vector3i c = Coords(p);
-    const float l2 = static_cast<float>(link_ * link_);
-    for (int dx = -1; dx <= 1; ++dx) {
-      for (int dy = -1; dy <= 1; ++dy) {
-        for (int dz = -1; dz <= 1; ++dz) {
-          const Eigen::Vector3i n = c + Eigen::Vector3i(dx, dy, dz);
-          const std::uint64_t key = CellKey(n);
-          auto it = std::lower_bound(items_.begin(), items_.end(), std::make_pair(key, 0u));
-          for (; it != items_.end() && it->first == key; ++it) {
-            const float d2 = (points_[cluster_[it->second]] - p).squaredNorm();
-            if (it->second != at && d2 <= l2) f(it->second, std::sqrt(d2));
-          }
-        }
-      }
-    }
-  }
-
- private:
-  Eigen::Vector3i Coords(const Eigen::Vector3f& p) const {
-    return ((p - origin_).cast<double>() / link_).array().floor().cast<int>();
-  }
-
-  const std::vector<Eigen::Vector3f>& points_;
-  const std::vector<std::uint32_t>& cluster_;
-  double link_;
-  Eigen::Vector3f origin_;
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> items_;  // (cell key, cluster position)
-};
-
 std::vector<std::vector<std::uint32_t>> SplitOne(const std::vector<Eigen::Vector3f>& points,
                                                  const std::vector<std::uint32_t>& cluster,
                                                  double link, const StemOptions& o) {
@@ -186,7 +138,10 @@ std::vector<std::vector<std::uint32_t>> SplitOne(const std::vector<Eigen::Vector
   if (stems.size() < 2) return {cluster};
 
   // Multi-source shortest paths through the cluster's points, from every stem's slice points.
-  const ClusterCells cells(points, cluster, link);
+  std::vector<Eigen::Vector3f> local(cluster.size());
+  for (std::size_t k = 0; k < cluster.size(); ++k) local[k] = points[cluster[k]];
+  const float step_limit = static_cast<float>(link);
+  const CubeGrid cells(local, step_limit);
   constexpr int kNobody = -1;
   std::vector<float> dist(cluster.size(), std::numeric_limits<float>::infinity());
   std::vector<int> owner(cluster.size(), kNobody);
@@ -207,8 +162,9 @@ std::vector<std::vector<std::uint32_t>> SplitOne(const std::vector<Eigen::Vector
     const std::uint32_t k = queue.top().second;
     queue.pop();
     if (d > dist[k]) continue;
-    cells.ForEachNeighbour(k, [&](std::uint32_t n, float step) {
-      const float nd = d + step;
+    cells.ForEachNeighbour(local[k], step_limit, [&](std::uint32_t n, const Eigen::Vector3f& offset) {
+      if (n == k) return;
+      const float nd = d + offset.norm();
       if (nd < dist[n]) {
         dist[n] = nd;
         owner[n] = owner[k];
