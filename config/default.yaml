@@ -92,7 +92,7 @@ forest:
   # nodes with fewer training samples are not split [count]; raise it to shrink the model and smooth scores
   min_sample_count: 2
   # features tried per split [count]; 0 = sqrt(count)
-  active_vars: 0
+  active_vars: 160
   # weight samples by 1/class frequency so rare classes are not outvoted
   balance_classes: true
   # training seed (sample order and OpenCV RNG)
@@ -294,6 +294,16 @@ detect:
   filter_max_hidden_base_gap: 2.5
   # forest decisions below this score become none [0-1]
   min_score: 0.0
+  # place landmarks on the centre of the circle their stem's points lie on at 0.8-2.2 m (and take its diameter) instead of the mean of their points
+  stem_position: true
+  # stem position: smallest arc the circle's points cover [deg]
+  stem_min_arc_deg: 90.0
+  # stem position: widest circle used [m]
+  stem_max_diameter: 0.6
+  # stem position: largest RMS distance of the circle's points from it [m]
+  stem_max_rms: 0.03
+  # stem position: largest ratio of the circle's diameter to the cluster's cross-section diameter [-]
+  stem_max_width_ratio: 1.5
 
 # ground truth from per-point semantic labels (landmarker gt-from-labels): pole and sign
 # points clustered into poles, trunk points into trees (with their crown for the height).

@@ -26,7 +26,8 @@ std::vector<std::string> BuildNames() {
   }
   for (int s = 0; s < kProfileSlices; ++s) names.push_back(fmt::format("slice_width_{}", s));
   for (int s = 0; s < kProfileSlices; ++s) names.push_back(fmt::format("slice_fraction_{}", s));
-  for (const char* name : {"axis_wander", "width_0_1m", "width_1_2m", "esf_valid"}) {
+  for (const char* name :
+       {"axis_wander", "width_0_1m", "width_1_2m", "stem_diameter", "stem_arc_deg", "esf_valid"}) {
     names.emplace_back(name);
   }
   return names;
@@ -82,7 +83,9 @@ std::vector<float> ComputeObjectFeatures(const PointCloud& object, const Feature
   }
   for (double v : s.slice_width) f.push_back(static_cast<float>(v));
   for (double v : s.slice_fraction) f.push_back(static_cast<float>(v));
-  for (double v : {s.axis_wander, s.width_0_1m, s.width_1_2m}) f.push_back(static_cast<float>(v));
+  for (double v : {s.axis_wander, s.width_0_1m, s.width_1_2m, s.stem_diameter, s.stem_arc_deg}) {
+    f.push_back(static_cast<float>(v));
+  }
   f.push_back(esf.valid ? 1.0f : 0.0f);
   return f;
 }

@@ -1,6 +1,7 @@
 #include "landmarker/features/shape_features.h"
 
 #include "landmarker/features/eigen_features.h"
+#include "landmarker/features/stem_circle.h"
 
 #include <Eigen/Eigenvalues>
 
@@ -103,6 +104,11 @@ ShapeFeatures ComputeShapeFeatures(const std::vector<Eigen::Vector3f>& points) {
   }
   f.width_0_1m = band_0_1.Width();
   f.width_1_2m = band_1_2.Width();
+  const StemCircle stem = FitStemAtBreastHeight(points);
+  if (stem.valid) {
+    f.stem_diameter = stem.diameter;
+    f.stem_arc_deg = stem.arc_deg;
+  }
   return f;
 }
 

@@ -3,15 +3,31 @@
 #include "landmarker/classify/forest.h"
 #include "landmarker/core/error.h"
 #include "landmarker/core/log.h"
+#include "landmarker/features/stem_circle.h"
 
 #include <algorithm>
 #include <chrono>
+#include <optional>
 
 namespace landmarker {
 namespace {
 
 double SecondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// The stem circle of a cluster, when it is trustworthy enough to place the landmark.
+std::optional<StemCircle> StemOf(const PointCloud& map, const Cluster& cluster, const DetectOptions& o) {
+  std::vector<Eigen::Vector3f> points;
+  points.reserve(cluster.indices.size());
+  for (const std::uint32_t i : cluster.indices) points.push_back(map.points[i]);
+  const StemCircle stem = FitStemAtBreastHeight(points);
+  if (!stem.valid || stem.arc_deg < o.stem_min_arc_deg || stem.diameter > o.stem_max_diameter ||
+      stem.rms > o.stem_max_rms ||
+      stem.diameter > o.stem_max_width_ratio * cluster.geometry.diameter) {
+    return std::nullopt;
+  }
+  return stem;
 }
 
 bool PassesForestFilter(const ClusterGeometry& g, const DetectOptions& o) {
@@ -121,6 +137,13 @@ DetectionResult DetectLandmarks(const PointCloud& map, const DetectionOptions& o
     l.diameter = g.diameter;
     l.num_points = g.num_points;
     l.cluster_id = d.cluster_id;
+    if (options.detect.stem_position) {
+      if (const auto stem = StemOf(map, result.segmentation.clusters[c], options.detect)) {
+        l.centroid.head<2>() = stem->centre;
+        l.base.head<2>() = stem->centre;
+        l.diameter = stem->diameter;
+      }
+    }
     result.landmarks.landmarks.push_back(l);
   }
   result.seconds_total = SecondsSince(start);

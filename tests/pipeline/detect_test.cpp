@@ -12,6 +12,8 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
+#include <random>
 #include <fstream>
 #include <sstream>
 
@@ -53,6 +55,50 @@ TEST(Detect, RulesFindThePoleNotTheBollard) {
   ASSERT_GE(pole.cluster_id, 1);
   EXPECT_EQ(result.decisions[static_cast<std::size_t>(pole.cluster_id - 1)].class_index, 0);
   EXPECT_EQ(result.decisions.size(), result.segmentation.clusters.size());
+}
+
+// Ground and a 5 m pole of radius `radius` at (cx, cy) seen from +x only: rings of points
+// over +-80 degrees around the +x direction, as one side of a drive sees it.
+PointCloud HalfSeenPoleScene(double cx, double cy, double radius) {
+  PointCloud map;
+  test::AddPlane(map.points, -8, 8, -8, 8, 0.0, 0.08, 0.01, 1);
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> noise(-0.005, 0.005);
+  for (double z = 0.05; z < 5.0; z += 0.05) {
+    for (int k = 0; k <= 16; ++k) {
+      const double a = (-80.0 + 10.0 * k) * M_PI / 180.0, r = radius + noise(rng);
+      map.points.emplace_back(cx + r * std::cos(a), cy + r * std::sin(a), z);
+    }
+  }
+  return map;
+}
+
+TEST(Detect, LandmarksStandOnTheAxisOfTheirStem) {
+  // The mean of one side's points lies 2r/pi = 0.08 m off the axis toward the sensor; the
+  // stem circle's centre is on it, and its diameter is the pole's.
+  const PointCloud map = HalfSeenPoleScene(-2.0, 1.0, 0.125);
+  const DetectionResult on = DetectLandmarks(map, Rules(), nullptr);
+  ASSERT_EQ(on.landmarks.landmarks.size(), 1u);
+  const Landmark& pole = on.landmarks.landmarks[0];
+  EXPECT_NEAR(pole.centroid.x(), -2.0, 0.01);
+  EXPECT_NEAR(pole.centroid.y(), 1.0, 0.01);
+  EXPECT_NEAR(pole.base.x(), -2.0, 0.01);
+  EXPECT_NEAR(pole.base.y(), 1.0, 0.01);
+  EXPECT_NEAR(pole.diameter, 0.25, 0.01);
+  EXPECT_NEAR(pole.height, 5.0, 0.15);
+
+  DetectionOptions off = Rules();
+  off.detect.stem_position = false;
+  const DetectionResult mean = DetectLandmarks(map, off, nullptr);
+  ASSERT_EQ(mean.landmarks.landmarks.size(), 1u);
+  EXPECT_GT(mean.landmarks.landmarks[0].centroid.x(), -2.0 + 0.06);
+
+  // A circle over a shorter arc than stem_min_arc_deg is not trusted.
+  DetectionOptions strict = Rules();
+  strict.detect.stem_min_arc_deg = 200.0;
+  const DetectionResult untrusted = DetectLandmarks(map, strict, nullptr);
+  ASSERT_EQ(untrusted.landmarks.landmarks.size(), 1u);
+  EXPECT_GT(untrusted.landmarks.landmarks[0].centroid.x(), -2.0 + 0.06);
 }
 
 TEST(Detect, ForestWithoutModelIsAnError) {

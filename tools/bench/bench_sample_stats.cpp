@@ -31,7 +31,7 @@ namespace {
 // Feature columns, in print order.
 constexpr const char* kColumns[] = {"points",     "height",     "ext_major",  "ext_minor",
                                     "width_0_1m", "width_1_2m", "tilt_deg",   "linearity",
-                                    "planarity",  "scattering", "axis_wander"};
+                                    "planarity",  "scattering", "axis_wander", "stem_diam"};
 constexpr int kColumnCount = sizeof(kColumns) / sizeof(kColumns[0]);
 
 std::array<double, kColumnCount> Describe(const PointCloud& cloud) {
@@ -51,7 +51,8 @@ std::array<double, kColumnCount> Describe(const PointCloud& cloud) {
           e.linearity,
           e.planarity,
           e.scattering,
-          s.axis_wander};
+          s.axis_wander,
+          s.stem_diameter};
 }
 
 double Median(std::vector<double> v) {

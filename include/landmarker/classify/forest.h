@@ -30,8 +30,11 @@ struct ForestOptions {
   int max_depth = 20;
   /// A node with fewer training samples is not split [count].
   int min_sample_count = 2;
-  /// Features tried per split [count]; 0 = sqrt(feature count).
-  int active_vars = 0;
+  /// Features tried per split [count]; 0 = sqrt(feature count). OpenCV's sqrt (26 of 673)
+  /// rarely offers a split the few metric features among the 640 ESF bins; 160 gave held-out
+  /// simulated pole F1 0.91 -> 0.93 and tree F1 0.84 -> 0.92 (80: 0.92 / 0.89, 320: worse
+  /// on the held-out samples).
+  int active_vars = 160;
   /// Weight samples by 1 / class frequency so rare classes (poles) are not outvoted.
   bool balance_classes = true;
   /// Seed of the training (sample order and OpenCV's RNG); same data + seed = same model.

@@ -28,7 +28,7 @@ struct FeatureOptions {
   }
 };
 
-/// Layout identifier, e.g. "esf640+eigen7+geom19/v1"; changes whenever the vector changes.
+/// Layout identifier, e.g. "esf640+eigen7+geom21/v1"; changes whenever the vector changes.
 const std::string& FeatureLayout();
 /// One name per entry of the feature vector, in order ("esf_000", ..., "linearity", ...).
 const std::vector<std::string>& FeatureNames();

@@ -1,8 +1,9 @@
 #pragma once
 // Metric shape features of one object cloud (z up): size, orientation and a vertical profile of
 // the cross-section. Unlike ESF and the eigenvalue ratios these keep absolute scale, and the
-// bottom-anchored ones (widths at 0-1 m and 1-2 m above the lowest point) still describe a pole
-// or a trunk whose top a single HDL-64 scan cut off at 2-2.5 m.
+// bottom-anchored ones (widths at 0-1 m and 1-2 m above the lowest point, the stem's circle at
+// breast height) still describe a pole or a trunk whose top a single HDL-64 scan cut off at
+// 2-2.5 m.
 
 #include <Eigen/Core>
 
@@ -26,7 +27,13 @@ struct ShapeFeatures {
   double axis_wander = 0.0;   ///< largest horizontal offset of a slice centroid from the centroid [m]
   double width_0_1m = 0.0;    ///< width (as slice_width) of the points 0-1 m above the lowest [m]
   double width_1_2m = 0.0;    ///< same for 1-2 m above the lowest point [m]
+  /// Diameter of the circle fitted to the points 0.8-2.2 m above the lowest (the stem at
+  /// breast height, FitStemAtBreastHeight in stem_circle.h); 0 when no circle fits [m].
+  double stem_diameter = 0.0;
+  /// Angle around that circle its inliers cover; 0 when no circle fits [deg].
+  double stem_arc_deg = 0.0;
 };
+
 
 /// Computes the features; an empty input gives all zeros.
 ShapeFeatures ComputeShapeFeatures(const std::vector<Eigen::Vector3f>& points);

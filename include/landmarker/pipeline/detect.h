@@ -35,6 +35,21 @@ struct DetectOptions {
   double filter_max_hidden_base_gap = 2.5;
   /// A forest decision below this score becomes "none" [0-1].
   double min_score = 0.0;
+  /// Where a circle fits the landmark's points 0.8-2.2 m above its lowest one (the stem at
+  /// breast height, features/stem_circle.h), its centre is the xy of the landmark's centroid
+  /// and base and its diameter the landmark's diameter: the stem's axis, not the mean of a
+  /// crown seen from one side. Circles covering less of an arc, or wider, are not used.
+  bool stem_position = true;
+  /// Smallest arc the stem circle's points cover [deg].
+  double stem_min_arc_deg = 90.0;
+  /// Widest stem circle used [m].
+  double stem_max_diameter = 0.6;
+  /// Largest RMS distance of the circle's points from it [m].
+  double stem_max_rms = 0.03;
+  /// Largest ratio of the circle's diameter to the cluster's cross-section diameter (a stem
+  /// seen from one side has a cross-section of about 0.77 of its diameter; a circle much wider
+  /// ran through clutter beside the stem) [-].
+  double stem_max_width_ratio = 1.5;
 
   void Visit(FieldVisitor& v) {
     v.Field("method", method, "forest = classifier (default), rules = the paper's pole rules",
@@ -52,6 +67,20 @@ struct DetectOptions {
             Bounds{0.0, 100.0});
     v.Field("min_score", min_score, "forest decisions below this score become none [0-1]",
             kUnit);
+    v.Field("stem_position", stem_position,
+            "place landmarks on the centre of the circle their stem's points lie on at 0.8-2.2 m "
+            "(and take its diameter) instead of the mean of their points");
+    v.Field("stem_min_arc_deg", stem_min_arc_deg,
+            "stem position: smallest arc the circle's points cover [deg]", Bounds{0.0, 360.0});
+    v.Field("stem_max_diameter", stem_max_diameter, "stem position: widest circle used [m]",
+            Bounds{0.0, 10.0});
+    v.Field("stem_max_rms", stem_max_rms,
+            "stem position: largest RMS distance of the circle's points from it [m]",
+            Bounds{0.0, 1.0});
+    v.Field("stem_max_width_ratio", stem_max_width_ratio,
+            "stem position: largest ratio of the circle's diameter to the cluster's "
+            "cross-section diameter [-]",
+            Bounds{1.0, 100.0});
   }
 };
 
