@@ -93,6 +93,11 @@ json ClassJson(const ClassEvaluation& e) {
 
 EvaluationReport EvaluateLandmarks(const LandmarkSet& detections, const LandmarkSet& ground_truth,
                                    const EvaluationOptions& options) {
+  return EvaluateLandmarks(std::vector<EvaluationPair>{{detections, ground_truth}}, options);
+}
+
+EvaluationReport EvaluateLandmarks(const std::vector<EvaluationPair>& pairs,
+                                   const EvaluationOptions& options) {
   auto alias = [&](const std::string& name) {
     for (const auto& [from, to] : options.aliases) {
       if (from == name) return to;
@@ -105,42 +110,74 @@ EvaluationReport EvaluateLandmarks(const LandmarkSet& detections, const Landmark
   std::vector<std::string> classes = options.classes;
   if (classes.empty()) {
     std::set<std::string> all;
-    for (const auto& l : detections.landmarks) all.insert(alias(l.class_name));
-    for (const auto& l : ground_truth.landmarks) all.insert(alias(l.class_name));
+    for (const auto& pair : pairs) {
+      for (const auto& l : pair.detections.landmarks) all.insert(alias(l.class_name));
+      for (const auto& l : pair.ground_truth.landmarks) all.insert(alias(l.class_name));
+    }
+    all.erase(kIgnoreClass);
     classes.assign(all.begin(), all.end());
   }
-  std::map<std::string, std::pair<std::vector<Item>, std::vector<Item>>> by_class;
-  for (const auto& c : classes) by_class[c];
+  std::erase(classes, std::string(kIgnoreClass));
+
+  // Per class, per pair: (detections, ground truth); per pair: the don't-care positions.
+  using Items = std::pair<std::vector<Item>, std::vector<Item>>;
+  std::map<std::string, std::vector<Items>> by_class;
+  for (const auto& c : classes) by_class[c].resize(pairs.size());
+  std::vector<std::vector<Eigen::Vector2d>> dont_care(pairs.size());
   EvaluationReport report;
-  auto collect = [&](const LandmarkSet& set, bool truth, int& considered) {
-    for (const auto& l : set.landmarks) {
-      auto it = by_class.find(alias(l.class_name));
-      if (it == by_class.end() || !in_range(l.centroid)) continue;
-      ++considered;
-      (truth ? it->second.second : it->second.first)
-          .push_back({l.id, l.centroid.head<2>(), l.height});
-    }
+  for (std::size_t p = 0; p < pairs.size(); ++p) {
+    auto collect = [&](const LandmarkSet& set, bool truth, int& considered) {
+      for (const auto& l : set.landmarks) {
+        if (!in_range(l.centroid)) continue;
+        const std::string name = alias(l.class_name);
+        if (truth && name == kIgnoreClass) {
+          dont_care[p].push_back(l.centroid.head<2>());
+          continue;
+        }
+        auto it = by_class.find(name);
+        if (it == by_class.end()) continue;
+        ++considered;
+        (truth ? it->second[p].second : it->second[p].first).push_back({l.id, l.centroid.head<2>(), l.height});
+      }
+    };
+    collect(pairs[p].detections, false, report.detections_considered);
+    collect(pairs[p].ground_truth, true, report.ground_truth_considered);
+  }
+  auto on_dont_care = [&](std::size_t p, const Eigen::Vector2d& xy) {
+    return std::any_of(dont_care[p].begin(), dont_care[p].end(), [&](const Eigen::Vector2d& c) {
+      return (c - xy).norm() <= options.max_distance;
+    });
   };
-  collect(detections, false, report.detections_considered);
-  collect(ground_truth, true, report.ground_truth_considered);
 
   report.overall.class_name = "all";
   std::vector<double> all_xy, all_height;
   for (const auto& name : classes) {
-    const auto& [dets, truth] = by_class[name];
     ClassEvaluation e;
     e.class_name = name;
     std::vector<double> xy_errors, height_errors;
-    for (const auto& [dist, d, g] : MatchGreedy(dets, truth, options.max_distance)) {
-      ++e.true_positives;
-      xy_errors.push_back(dist);
-      if (dets[d].height > 0 && truth[g].height > 0) {
-        height_errors.push_back(std::abs(dets[d].height - truth[g].height));
+    for (std::size_t p = 0; p < pairs.size(); ++p) {
+      const auto& [dets, truth] = by_class[name][p];
+      std::vector<char> matched(dets.size(), 0);
+      for (const auto& [dist, d, g] : MatchGreedy(dets, truth, options.max_distance)) {
+        matched[d] = 1;
+        ++e.true_positives;
+        xy_errors.push_back(dist);
+        if (dets[d].height > 0 && truth[g].height > 0) {
+          height_errors.push_back(std::abs(dets[d].height - truth[g].height));
+        }
+        report.matches.push_back({name, static_cast<int>(p), dets[d].id, truth[g].id, dist});
       }
-      report.matches.push_back({name, dets[d].id, truth[g].id, dist});
+      for (std::size_t d = 0; d < dets.size(); ++d) {
+        if (matched[d]) continue;
+        if (on_dont_care(p, dets[d].xy)) {
+          ++report.detections_ignored;
+        } else {
+          ++e.false_positives;
+        }
+      }
+      e.false_negatives += static_cast<int>(truth.size());
     }
-    e.false_positives = static_cast<int>(dets.size()) - e.true_positives;
-    e.false_negatives = static_cast<int>(truth.size()) - e.true_positives;
+    e.false_negatives -= e.true_positives;
     Finish(e, xy_errors, height_errors);
     report.overall.true_positives += e.true_positives;
     report.overall.false_positives += e.false_positives;
@@ -175,6 +212,7 @@ std::string EvaluationToJson(const EvaluationReport& report, const EvaluationOpt
   nlohmann::json matches = nlohmann::json::array();
   for (const auto& m : report.matches) {
     matches.push_back({{"class", m.class_name},
+                       {"pair", m.pair},
                        {"detection_id", m.detection_id},
                        {"ground_truth_id", m.ground_truth_id},
                        {"xy_distance", m.xy_distance}});
@@ -184,6 +222,7 @@ std::string EvaluationToJson(const EvaluationReport& report, const EvaluationOpt
                          {"center", {options.center.x(), options.center.y()}},
                          {"detections_considered", report.detections_considered},
                          {"ground_truth_considered", report.ground_truth_considered},
+                         {"detections_ignored", report.detections_ignored},
                          {"classes", classes},
                          {"overall", ClassJson(report.overall)},
                          {"matches", matches}};

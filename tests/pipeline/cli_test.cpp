@@ -125,6 +125,23 @@ TEST(EvalCli, TableJsonAndErrors) {
   r = test::RunCli({"eval", "--landmarks", (dir / "det.json").string(), "--ground-truth",
                     (dir / "gt.json").string(), "--center", "5"});
   EXPECT_EQ(r.exit_code, 2);
+  // Two scans pooled: the counts add up over the scans.
+  WriteFileAtomic(dir / "det2.json", R"({"landmarks": [{"id": 1, "class": "pole", "centroid": [0.1, 0, 0]}]})");
+  r = test::RunCli({"eval", "--landmarks", (dir / "det.json").string(), "--ground-truth",
+                    (dir / "gt.json").string(), "--landmarks", (dir / "det2.json").string(),
+                    "--ground-truth", (dir / "gt.json").string(), "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto pooled = nlohmann::json::parse(r.out);
+  EXPECT_EQ(pooled["classes"][0]["class"], "pole");
+  EXPECT_EQ(pooled["classes"][0]["tp"], 2);
+  EXPECT_EQ(pooled["classes"][0]["fp"], 1);
+  EXPECT_EQ(pooled["classes"][1]["fn"], 2);
+  EXPECT_EQ(pooled["ground_truth_considered"], 4);
+  // Unpaired files are a usage error naming the options.
+  r = test::RunCli({"eval", "--landmarks", (dir / "det.json").string(), "--landmarks",
+                    (dir / "det2.json").string(), "--ground-truth", (dir / "gt.json").string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("once per scan"));
 }
 
 TEST(GroundTruthCli, FromASemanticKittiScan) {

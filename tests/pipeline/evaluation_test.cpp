@@ -53,6 +53,59 @@ TEST(Evaluation, CountsAndRatesPerClass) {
   EXPECT_EQ(r.overall.false_positives, 2);
 }
 
+TEST(Evaluation, IgnoreGroundTruthIsDontCare) {
+  const LandmarkSet truth = Set({At(1, "pole", 0, 0), At(2, kIgnoreClass, 10, 0),
+                                 At(3, kIgnoreClass, 20, 0), At(4, "tree", 30, 0)});
+  // A pole on the pole, a pole and a tree on the first don't-care entry, a pole 1.5 m off the
+  // second one (an FP), a tree on the tree.
+  const LandmarkSet dets = Set({At(1, "pole", 0.2, 0), At(2, "pole", 10.3, 0), At(3, "tree", 9.5, 0),
+                                At(4, "pole", 21.5, 0), At(5, "tree", 30, 0.4)});
+  const EvaluationReport r = EvaluateLandmarks(dets, truth, {});
+  ASSERT_EQ(r.classes.size(), 2u);  // "ignore" is not a class of its own
+  EXPECT_EQ(r.classes[0].class_name, "pole");
+  EXPECT_EQ(r.classes[0].true_positives, 1);
+  EXPECT_EQ(r.classes[0].false_positives, 1);
+  EXPECT_EQ(r.classes[0].false_negatives, 0);
+  EXPECT_EQ(r.classes[1].true_positives, 1);
+  EXPECT_EQ(r.classes[1].false_positives, 0);
+  EXPECT_EQ(r.classes[1].false_negatives, 0);
+  EXPECT_EQ(r.detections_ignored, 2);
+  EXPECT_EQ(r.ground_truth_considered, 2);
+  // A detection matched to real truth stays a match even on a don't-care entry.
+  const LandmarkSet near = Set({At(1, "pole", 0, 0), At(2, kIgnoreClass, 0.5, 0)});
+  const EvaluationReport n = EvaluateLandmarks(Set({At(1, "pole", 0.4, 0)}), near, {});
+  EXPECT_EQ(n.classes[0].true_positives, 1);
+  EXPECT_EQ(n.detections_ignored, 0);
+  EXPECT_NE(EvaluationToJson(r, {}).find("\"detections_ignored\": 2"), std::string::npos);
+}
+
+TEST(Evaluation, PooledScansAreMatchedEachOnItsOwn) {
+  // Two scans in their own sensor frames: the second scan's detection sits where the first
+  // scan's pole is, but it belongs to another scan and must not match it.
+  std::vector<EvaluationPair> pairs;
+  pairs.push_back({Set({At(1, "pole", 0.1, 0, 3.0)}), Set({At(1, "pole", 0, 0, 3.5), At(2, "tree", 5, 0)})});
+  pairs.push_back({Set({At(1, "pole", 0.2, 0, 2.0), At(2, "tree", 5, 0)}),
+                   Set({At(1, "pole", 0, 0, 2.2), At(2, kIgnoreClass, 9, 9)})});
+  pairs.push_back({Set({At(7, "tree", 5, 0)}), Set({})});
+  const EvaluationReport r = EvaluateLandmarks(pairs, {});
+  ASSERT_EQ(r.classes.size(), 2u);
+  EXPECT_EQ(r.classes[0].true_positives, 2);  // one pole per scan
+  EXPECT_EQ(r.classes[0].false_positives, 0);
+  EXPECT_DOUBLE_EQ(r.classes[0].median_xy_error, 0.15);
+  EXPECT_DOUBLE_EQ(r.classes[0].median_height_error, 0.35);  // of 0.5 and 0.2
+  EXPECT_EQ(r.classes[1].true_positives, 0);   // the trees at (5, 0) are in different scans
+  EXPECT_EQ(r.classes[1].false_positives, 2);
+  EXPECT_EQ(r.classes[1].false_negatives, 1);
+  EXPECT_EQ(r.ground_truth_considered, 3);
+  ASSERT_EQ(r.matches.size(), 2u);
+  EXPECT_EQ(r.matches[0].pair, 0);
+  EXPECT_EQ(r.matches[1].pair, 1);
+  // One pair gives what the two-set call gives.
+  const EvaluationReport one = EvaluateLandmarks({pairs[0]}, {});
+  const EvaluationReport same = EvaluateLandmarks(pairs[0].detections, pairs[0].ground_truth, {});
+  EXPECT_EQ(EvaluationToJson(one, {}), EvaluationToJson(same, {}));
+}
+
 TEST(Evaluation, MatchingIsOneToOneClosestFirst) {
   // Two detections near one pole: only one can claim it; the closer one wins.
   const LandmarkSet truth = Set({At(1, "pole", 0, 0), At(2, "pole", 1.2, 0)});

@@ -15,6 +15,11 @@
 
 namespace landmarker {
 
+/// Ground-truth class for "don't care": an object a person could not check (outside the camera
+/// they labelled with, or unsure). `eval` counts detections on it as neither right nor wrong,
+/// and `train` leaves the candidate it matches out.
+inline constexpr const char* kIgnoreClass = "ignore";
+
 struct Landmark {
   int id = 0;                    ///< >= 1, unique in the file, stable across frames
   std::string class_name;        ///< "pole", "tree", ... (from the model's class list)

@@ -3,7 +3,9 @@
 // plane (greedy by distance: the closest remaining pair is matched first, ties broken by ids),
 // then TP/FP/FN, precision, recall, F1 and the median centroid and height errors of the matches.
 // Optional range limit around a point, class filter and class aliases (e.g. score trees as
-// poles against a pole-only ground truth).
+// poles against a pole-only ground truth). Ground truth of class "ignore" (kIgnoreClass) is
+// don't-care: never a false negative, and a detection left unmatched within max_distance of it
+// is no false positive either (it is counted in detections_ignored).
 
 #include "landmarker/io/landmarks_json.h"
 
@@ -45,6 +47,7 @@ struct ClassEvaluation {
 
 struct Match {
   std::string class_name;
+  int pair = 0;  ///< which scan/map of a pooled evaluation (index into its pairs)
   int detection_id = 0;
   int ground_truth_id = 0;
   double xy_distance = 0.0;
@@ -55,10 +58,21 @@ struct EvaluationReport {
   ClassEvaluation overall;               ///< all classes pooled (class_name "all")
   std::vector<Match> matches;
   int detections_considered = 0;
-  int ground_truth_considered = 0;
+  int ground_truth_considered = 0;  ///< without the don't-care entries
+  int detections_ignored = 0;       ///< unmatched, but on a don't-care entry
 };
 
 EvaluationReport EvaluateLandmarks(const LandmarkSet& detections, const LandmarkSet& ground_truth,
+                                   const EvaluationOptions& options = {});
+
+/// One scan or map: detections and the ground truth they are matched with.
+struct EvaluationPair {
+  LandmarkSet detections;
+  LandmarkSet ground_truth;
+};
+/// Several scans pooled: each pair is matched on its own (their frames are unrelated), the
+/// counts and errors are summed over all of them.
+EvaluationReport EvaluateLandmarks(const std::vector<EvaluationPair>& pairs,
                                    const EvaluationOptions& options = {});
 
 /// A fixed-width table, one row per class plus "all".
