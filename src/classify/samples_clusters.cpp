@@ -83,7 +83,7 @@ std::vector<LabelledObject> LoadClusterCsvSamples(const fs::path& csv) {
                                                  cells[static_cast<std::size_t>(id_column)]));
     }
     const std::string class_name = Lower(cells[static_cast<std::size_t>(class_column)]);
-    if (class_name.empty() || class_name == "?" || class_name == "ignore" || class_name == "skip") {
+    if (class_name.empty() || class_name == "?" || class_name == kIgnoreClass || class_name == "skip") {
       ++skipped;
       continue;
     }

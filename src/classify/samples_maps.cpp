@@ -85,7 +85,14 @@ std::vector<LabelledObject> LoadMapSamples(const fs::path& map_file, const Sampl
   std::vector<LabelledObject> objects;
   std::map<std::string, int> per_class;
   const std::string prefix = map_file.string();
+  int ignored = 0;
   for (std::size_t k = 0; k < candidates.size(); ++k) {
+    // A person labelling a real scan marks what they could not check (outside the camera's
+    // view, unsure) as "ignore": left out rather than taught as none.
+    if (labels[k] == kIgnoreClass) {
+      ++ignored;
+      continue;
+    }
     const Cluster& cluster = seg.clusters[candidates[k]];
     LabelledObject o;
     o.cloud.origin = map.origin;
@@ -99,8 +106,9 @@ std::vector<LabelledObject> LoadMapSamples(const fs::path& map_file, const Sampl
   }
   std::string summary;
   for (const auto& [name, n] : per_class) summary += fmt::format(" {} {}", name, n);
-  LogInfo("{}: {} clusters, {} candidates -> objects ({} ), {} ground-truth landmarks",
-          map_file.string(), seg.clusters.size(), objects.size(), summary, truth.landmarks.size());
+  LogInfo("{}: {} clusters, {} candidates -> objects ({} ), {} ignored, {} ground-truth landmarks",
+          map_file.string(), seg.clusters.size(), objects.size(), summary, ignored,
+          truth.landmarks.size());
   return objects;
 }
 

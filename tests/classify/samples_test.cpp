@@ -253,6 +253,44 @@ TEST(Samples, MapWithGroundTruthGivesCandidatesLabelledByPosition) {
   }
 }
 
+TEST(Samples, MapTruthOfClassIgnoreDropsItsCandidate) {
+  // A hand-labelled real scan: the person marks what they could not check as "ignore", so it
+  // is left out instead of being taught as none.
+  const auto dir = test::ScratchDir();
+  PointCloud scan;
+  test::AddPlane(scan.points, -8, 8, -8, 8, 0.0, 0.08, 0.01, 1);
+  test::AddCylinder(scan.points, -2, 1, 0.1, 0.05, 5.0, 0.05, 16, 0.003, 3);  // the pole
+  test::AddCylinder(scan.points, 3, -3, 0.15, 0.05, 3.0, 0.05, 16, 0.003, 4);  // unchecked
+  test::AddCylinder(scan.points, -4, -5, 0.12, 0.05, 3.0, 0.05, 16, 0.003, 5);  // checked: none
+  WriteCloud(dir / "scan.pcd", scan);
+  LandmarkSet truth;
+  Landmark pole;
+  pole.id = 1;
+  pole.class_name = "pole";
+  pole.centroid = {-2.0, 1.0, 2.5};
+  Landmark unchecked;
+  unchecked.id = 2;
+  unchecked.class_name = kIgnoreClass;
+  unchecked.centroid = {3.1, -2.9, 1.5};
+  truth.landmarks = {pole, unchecked};
+  std::filesystem::create_directories(dir / "ground_truth");
+  WriteLandmarksJson(dir / "ground_truth" / "landmarks.json", truth);
+
+  const auto objects = LoadSamples(ParseSampleSpec("map:" + (dir / "scan.pcd").string()), {});
+  EXPECT_EQ(CountClasses(objects), (std::map<std::string, int>{{"none", 1}, {"pole", 1}}));
+  for (const auto& o : objects) {
+    EXPECT_NE(o.class_name, kIgnoreClass);
+    if (o.class_name == "none") {
+      EXPECT_THAT(o.source, HasSubstr("scan.pcd#cluster"));
+      Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+      for (const auto& p : o.cloud.points) mean += p.cast<double>();
+      mean /= static_cast<double>(o.cloud.size());
+      EXPECT_NEAR(mean.x(), -4.0, 0.2);  // the checked cylinder, not the ignored one
+      EXPECT_NEAR(mean.y(), -5.0, 0.2);
+    }
+  }
+}
+
 TEST(Samples, LabelCountMismatchNamesTheLabelFile) {
   const auto dir = test::ScratchDir();
   WriteLabelledScan(dir, 0);

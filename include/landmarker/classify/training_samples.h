@@ -20,14 +20,18 @@
 //                <folder of FILE>/ground_truth/landmarks.json (a simulated drive: build-map
 //                --output SIMDIR/map.pcd). Objects are the map's detect candidates, labelled as
 //                `eval` would score them: matched one-to-one (closest first, within max_offset
-//                in xy) to a ground-truth landmark -> its class, else none. Detection runs on
-//                maps, and a map's objects differ from a single scan's (denser, more sides seen).
+//                in xy) to a ground-truth landmark -> its class, else none; a ground-truth
+//                landmark of class "ignore" drops the candidate it matches (what the person who
+//                labelled a real scan could not check). FILE may be a single scan too. Detection
+//                runs on maps, and a map's objects differ from a single scan's (denser, more
+//                sides seen).
 //   clusters:FILE  a `detect` clusters.csv (first columns cluster_id,class; class corrected by a
 //                person; empty, "?" or "ignore" rows skipped) with the clusters.pcd beside it.
 
 #include "landmarker/config/fields.h"
 #include "landmarker/core/point_cloud.h"
 #include "landmarker/classify/forest.h"
+#include "landmarker/io/landmarks_json.h"
 #include "landmarker/segmentation/label_instances.h"
 #include "landmarker/segmentation/segment.h"
 
@@ -36,6 +40,7 @@
 #include <vector>
 
 namespace landmarker {
+
 
 struct SampleOptions {
   /// How scan clusters are labelled: "instance" (the ground-truth pole/tree instance the
