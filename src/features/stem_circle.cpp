@@ -137,6 +137,7 @@ StemCircle FitStemCircle(const std::vector<Eigen::Vector2d>& xy, const StemCircl
 
   std::vector<char> use(p.size(), 1);
   double band = options.min_band_m;
+  double sum_sq = 0.0;  // of the last round's inliers, about the refined circle
   for (int round = 0; round < kBandRounds; ++round) {
     int kept = 0;
     for (std::size_t i = 0; i < p.size(); ++i) {
@@ -147,7 +148,7 @@ StemCircle FitStemCircle(const std::vector<Eigen::Vector2d>& xy, const StemCircl
     if (!GaussNewton(p, use, centre, radius)) return result;
     if (radius > max_radius) return result;
     // Next band from the spread of this round's inliers.
-    double sum_sq = 0.0;
+    sum_sq = 0.0;
     for (std::size_t i = 0; i < p.size(); ++i) {
       if (!use[i]) continue;
       const double r = (p[i] - centre).norm() - radius;
@@ -156,15 +157,12 @@ StemCircle FitStemCircle(const std::vector<Eigen::Vector2d>& xy, const StemCircl
     band = std::max(options.min_band_m, options.band_sigmas * std::sqrt(sum_sq / kept));
   }
 
-  // The last round's inliers: their residual spread and the arc they cover.
+  // The arc the last round's inliers cover.
   std::vector<double> angles;
-  double sum_sq = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (!use[i]) continue;
     const Eigen::Vector2d d = p[i] - centre;
-    const double r = d.norm() - radius;
     angles.push_back(std::atan2(d.y(), d.x()));
-    sum_sq += r * r;
   }
   std::sort(angles.begin(), angles.end());
   double widest_gap = angles.front() + 2.0 * M_PI - angles.back();
@@ -179,8 +177,7 @@ StemCircle FitStemCircle(const std::vector<Eigen::Vector2d>& xy, const StemCircl
   return result;
 }
 
-StemCircle FitStemAtBreastHeight(const std::vector<Eigen::Vector3f>& points,
-                                 const Eigen::Vector3d& origin) {
+StemCircle FitStemAtBreastHeight(const std::vector<Eigen::Vector3f>& points) {
   double z_min = std::numeric_limits<double>::infinity();
   for (const auto& p : points) {
     if (p.allFinite()) z_min = std::min(z_min, static_cast<double>(p.z()));
@@ -190,7 +187,7 @@ StemCircle FitStemAtBreastHeight(const std::vector<Eigen::Vector3f>& points,
     if (!p.allFinite()) continue;
     const double above = p.z() - z_min;
     if (above >= kStemBandLow && above < kStemBandHigh) {
-      band.push_back(origin.head<2>() + p.head<2>().cast<double>());
+      band.push_back(p.head<2>().cast<double>());
     }
   }
   return FitStemCircle(band);

@@ -45,8 +45,7 @@ inline constexpr double kStemBandLow = 0.8;
 inline constexpr double kStemBandHigh = 2.2;
 
 /// The stem circle of an object cloud (z up): fitted to its points kStemBandLow-kStemBandHigh
-/// above its lowest finite point. `origin` is added to the points first (double precision).
-StemCircle FitStemAtBreastHeight(const std::vector<Eigen::Vector3f>& points,
-                                 const Eigen::Vector3d& origin = Eigen::Vector3d::Zero());
+/// above its lowest finite point. The circle is in the points' own (local) frame.
+StemCircle FitStemAtBreastHeight(const std::vector<Eigen::Vector3f>& points);
 
 }  // namespace landmarker
