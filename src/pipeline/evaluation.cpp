@@ -114,7 +114,6 @@ EvaluationReport EvaluateLandmarks(const std::vector<EvaluationPair>& pairs,
       for (const auto& l : pair.detections.landmarks) all.insert(alias(l.class_name));
       for (const auto& l : pair.ground_truth.landmarks) all.insert(alias(l.class_name));
     }
-    all.erase(kIgnoreClass);
     classes.assign(all.begin(), all.end());
   }
   std::erase(classes, std::string(kIgnoreClass));
