@@ -21,7 +21,10 @@ std::string FrameRange::ToString() const {
   if (first == 0 && last == std::numeric_limits<int>::max() && step == 1) return "all";
   std::string text = std::to_string(first) + ":";
   if (last != std::numeric_limits<int>::max()) text += std::to_string(last);
-  if (step != 1) text += ":" + std::to_string(step);
+  if (step != 1) {
+    text += ':';  // not ":" + ...: GCC 12 warns falsely (-Wrestrict) on that temporary
+    text += std::to_string(step);
+  }
   return text;
 }
 

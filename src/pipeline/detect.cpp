@@ -48,6 +48,22 @@ void DecideByRules(const DetectionOptions& options, DetectionResult& result) {
   }
 }
 
+// detect.rule_poles: the pole rules turn a forest decision into "pole". The score stays the
+// forest's pole vote, so a rule pole the forest doubted keeps a low score.
+void ApplyRulePoles(const ClusterGeometry& geometry, const DetectionOptions& options,
+                    const DetectionResult& result, ClusterDecision& d) {
+  const std::string& mode = options.detect.rule_poles;
+  if (mode == "off" || d.class_name == "pole") return;
+  if (mode == "none" && d.class_index >= 0) return;
+  const auto pole = std::find(result.class_names.begin(), result.class_names.end(), "pole");
+  if (pole == result.class_names.end() || !IsRulePole(geometry, options.rules)) return;
+  const auto model_pole = std::find(result.model_classes.begin(), result.model_classes.end(), "pole");
+  d.class_name = "pole";
+  d.class_index = static_cast<int>(pole - result.class_names.begin());
+  d.score = d.per_class.at(static_cast<std::size_t>(model_pole - result.model_classes.begin()));
+  d.by_rules = true;
+}
+
 void DecideByForest(const PointCloud& map, const DetectionOptions& options,
                     const ForestModel& model, DetectionResult& result) {
   result.model_classes = model.class_names();
@@ -76,9 +92,11 @@ void DecideByForest(const PointCloud& map, const DetectionOptions& options,
     d.score = scores[k].score;
     const auto it = std::find(result.class_names.begin(), result.class_names.end(),
                               scores[k].class_name);
-    if (it == result.class_names.end() || d.score < options.detect.min_score) continue;
-    d.class_name = *it;
-    d.class_index = static_cast<int>(it - result.class_names.begin());
+    if (it != result.class_names.end() && d.score >= options.detect.min_score) {
+      d.class_name = *it;
+      d.class_index = static_cast<int>(it - result.class_names.begin());
+    }
+    ApplyRulePoles(result.segmentation.clusters[candidates[k]].geometry, options, result, d);
   }
 }
 

@@ -18,7 +18,7 @@ std::string ClusterCsv(const DetectionResult& result) {
     const ClusterDecision& d = result.decisions[c];
     const ClusterGeometry& g = result.segmentation.clusters[c].geometry;
     const double linearity = g.eigenvalues[0] > 0 ? (g.eigenvalues[0] - g.eigenvalues[1]) / g.eigenvalues[0] : 0.0;
-    const char* status = d.class_index >= 0 ? "classified" : (!d.candidate ? "filtered"
+    const char* status = d.by_rules ? "rule_pole" : d.class_index >= 0 ? "classified" : (!d.candidate ? "filtered"
                                                               : (result.method == "rules" ? "rejected" : "classified"));
     text += fmt::format(
         "{},{},{:.3f},{},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},"

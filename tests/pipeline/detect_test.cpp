@@ -1,5 +1,7 @@
 #include "landmarker/pipeline/detect.h"
 
+#include "landmarker/classify/forest.h"
+
 #include "../segmentation/scenes.h"
 #include "landmarker/core/error.h"
 #include "landmarker/core/atomic_file.h"
@@ -99,6 +101,66 @@ TEST(Detect, LandmarksStandOnTheAxisOfTheirStem) {
   const DetectionResult untrusted = DetectLandmarks(map, strict, nullptr);
   ASSERT_EQ(untrusted.landmarks.landmarks.size(), 1u);
   EXPECT_GT(untrusted.landmarks.landmarks[0].centroid.x(), -2.0 + 0.06);
+}
+
+// A forest that cannot tell objects apart: every sample has the same features, so every tree
+// is a single leaf and every object gets the majority class with all the votes.
+ForestModel ForestThatAlwaysSays(int majority) {
+  TrainingSet set;
+  set.class_names = {"none", "pole", "tree"};
+  set.labels = {0, 1, 2};  // every class needs a sample
+  set.labels.insert(set.labels.end(), 10, majority);
+  set.features.assign(set.labels.size(), std::vector<float>(FeatureCount(), 0.0f));
+  ForestOptions forest;
+  forest.trees = 5;
+  forest.balance_classes = false;  // balanced priors would make the three classes tie
+  return TrainForest(set, FeatureOptions{}, forest);
+}
+
+DetectionOptions RulePoles(const std::string& mode) {
+  DetectionOptions options;
+  options.detect.rule_poles = mode;
+  return options;
+}
+
+const ClusterDecision& DecisionAt(const DetectionResult& r, double x, double y) {
+  for (std::size_t c = 0; c < r.decisions.size(); ++c) {
+    const Eigen::Vector3d& p = r.segmentation.clusters[c].geometry.centroid;
+    if (std::hypot(p.x() - x, p.y() - y) < 0.3) return r.decisions[c];
+  }
+  throw std::runtime_error("no cluster there");
+}
+
+TEST(Detect, RulePolesTurnWhatTheForestRejectsIntoPoles) {
+  const PointCloud map = StreetScene();
+  const ForestModel none = ForestThatAlwaysSays(0);
+  EXPECT_TRUE(DetectLandmarks(map, RulePoles("off"), &none).landmarks.landmarks.empty());
+
+  const DetectionResult r = DetectLandmarks(map, RulePoles("none"), &none);
+  ASSERT_EQ(r.landmarks.landmarks.size(), 1u);
+  const Landmark& pole = r.landmarks.landmarks[0];
+  EXPECT_EQ(pole.class_name, "pole");
+  EXPECT_NEAR(pole.centroid.x(), -2.0, 0.03);
+  EXPECT_NEAR(pole.centroid.y(), 1.0, 0.03);
+  EXPECT_DOUBLE_EQ(pole.score, 0.0);  // the forest's pole vote, not the rules' certainty
+  EXPECT_TRUE(DecisionAt(r, -2, 1).by_rules);
+  EXPECT_FALSE(DecisionAt(r, 2, -3).by_rules);  // the bollard fails the rules
+  EXPECT_EQ(DecisionAt(r, 2, -3).class_name, "none");
+  EXPECT_THAT(ClusterCsv(r), ::testing::HasSubstr(",rule_pole\n"));
+}
+
+TEST(Detect, RulePolesOverrideOtherClassesOnlyInModeAny) {
+  const PointCloud map = StreetScene();
+  const ForestModel tree = ForestThatAlwaysSays(2);
+  for (const std::string mode : {"off", "none"}) {
+    const DetectionResult r = DetectLandmarks(map, RulePoles(mode), &tree);
+    EXPECT_EQ(DecisionAt(r, -2, 1).class_name, "tree") << mode;
+    EXPECT_FALSE(DecisionAt(r, -2, 1).by_rules) << mode;
+  }
+  const DetectionResult any = DetectLandmarks(map, RulePoles("any"), &tree);
+  EXPECT_EQ(DecisionAt(any, -2, 1).class_name, "pole");
+  EXPECT_TRUE(DecisionAt(any, -2, 1).by_rules);
+  EXPECT_EQ(DecisionAt(any, 2, -3).class_name, "tree");  // the bollard keeps the forest's class
 }
 
 TEST(Detect, ForestWithoutModelIsAnError) {

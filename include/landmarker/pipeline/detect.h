@@ -35,6 +35,10 @@ struct DetectOptions {
   double filter_max_hidden_base_gap = 2.5;
   /// A forest decision below this score becomes "none" [0-1].
   double min_score = 0.0;
+  /// Which forest decisions the pole rules (the `rules` section) may turn into "pole": "off",
+  /// "none" (a candidate the forest rejects but the rules accept) or "any" (also one the
+  /// forest calls another class). Needs a model with a "pole" class.
+  std::string rule_poles = "off";
   /// Where a circle fits the landmark's points 0.8-2.2 m above its lowest one (the stem at
   /// breast height, features/stem_circle.h), its centre is the xy of the landmark's centroid
   /// and base and its diameter the landmark's diameter: the stem's axis, not the mean of a
@@ -67,6 +71,10 @@ struct DetectOptions {
             Bounds{0.0, 100.0});
     v.Field("min_score", min_score, "forest decisions below this score become none [0-1]",
             kUnit);
+    v.Field("rule_poles", rule_poles,
+            "forest decisions the pole rules (section rules) turn into pole: off, none (the "
+            "forest rejects it) or any (also when it says another class)",
+            {"off", "none", "any"});
     v.Field("stem_position", stem_position,
             "place landmarks on the centre of the circle their stem's points lie on at 0.8-2.2 m "
             "(and take its diameter) instead of the mean of their points");
@@ -100,6 +108,7 @@ struct ClusterDecision {
   int class_index = -1;           ///< into DetectionResult::class_names; -1 for none
   double score = 0.0;             ///< vote fraction of class_name (rules: 1 or 0)
   std::vector<double> per_class;  ///< forest: vote fraction per model class
+  bool by_rules = false;          ///< forest: the pole rules overrode the forest (rule_poles)
 };
 
 struct DetectionResult {

@@ -19,7 +19,8 @@
 namespace landmarker {
 
 /// clusters.csv header, in order. class = landmark class or none; status = classified /
-/// filtered (failed the forest filter) / rejected (failed the rules); extents in metres;
+/// filtered (failed the forest filter) / rejected (failed the rules) / rule_pole (the forest
+/// did not say pole but the pole rules did, detect.rule_poles); extents in metres;
 /// verticality = |z| of the principal axis; linearity = (l1 - l2) / l1; clutter = map points
 /// standing right around the cluster per cluster point (empty for clusters wider than 2 m).
 inline const std::vector<std::string> kClusterCsvColumns = {
