@@ -426,7 +426,9 @@ projection:
   # hull method: concave (closing by a disc, holes filled) or convex (one of: concave, convex)
   hull_shape: "concave"
   # side of the square each projected point covers in a mask, in footprints [-]
-  point_extent: 0.5
+  point_extent: 0.35
+  # concave hull masks reach this share of the landmark's median gap between rows of points (the scan-line spacing) above each column's topmost point [-]
+  top_extension: 0.5
   # hull method: neighbourhood in which a landmark point is judged to lie on a thin part (branch, arm), drawn as segments instead of hulled; 0 = off [m]
   thin_part_radius_m: 0.3
   # thin part: largest spread of the neighbourhood across its main axis [m]

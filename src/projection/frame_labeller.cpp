@@ -172,7 +172,8 @@ void ProcessLandmark(LandmarkFrame& lf, const LandmarkCloud& cloud, const Camera
   const int kernel = hull ? OddKernel(o.concave_edge_factor * spacing_px, o)
                           : OddKernel(o.closing_factor * spacing_px, o);
 
-  // ROI: the points' splats, padded by the kernel, clipped to the image.
+  // ROI: the points' splats, padded by the kernel (at the top also by the largest top
+  // extension), clipped to the image.
   float umin = kNoDepth, umax = -kNoDepth, vmin = kNoDepth, vmax = -kNoDepth;
   for (std::size_t i = 0; i < lf.points.size(); ++i) {
     umin = std::min(umin, lf.points[i].u - lf.splats[i].half_u);
@@ -181,7 +182,9 @@ void ProcessLandmark(LandmarkFrame& lf, const LandmarkCloud& cloud, const Camera
     vmax = std::max(vmax, lf.points[i].v + lf.splats[i].half_v);
   }
   const int x0 = std::max(0, static_cast<int>(std::floor(umin)) - kernel);
-  const int y0 = std::max(0, static_cast<int>(std::floor(vmin)) - kernel);
+  const int top_pad =
+      hull ? static_cast<int>(std::ceil(o.top_extension * o.max_kernel_px)) : 0;
+  const int y0 = std::max(0, static_cast<int>(std::floor(vmin)) - std::max(kernel, top_pad));
   const int x1 = std::min(W - 1, static_cast<int>(std::ceil(umax)) + kernel);
   const int y1 = std::min(H - 1, static_cast<int>(std::ceil(vmax)) + kernel);
   lf.roi = {x0, y0, x1 - x0 + 1, y1 - y0 + 1};
@@ -235,7 +238,11 @@ void ProcessLandmark(LandmarkFrame& lf, const LandmarkCloud& cloud, const Camera
     const float row_gap =
         std::min(VerticalRowGap(uv, kRowGapQuantile), static_cast<float>(o.max_kernel_px));
     const BinaryMask slabs = SlabHull(uv, half, static_cast<float>(kernel), lf.roi.w, lf.roi.h);
-    lf.mask = FillHoles(CloseColumns(slabs, static_cast<int>(std::ceil(row_gap))));
+    // The top extension takes the median gap: the line spacing itself, not the larger gaps.
+    const float line_gap =
+        std::min(VerticalRowGap(uv, 0.5f), static_cast<float>(o.max_kernel_px));
+    lf.mask = ExtendColumnTops(FillHoles(CloseColumns(slabs, static_cast<int>(std::ceil(row_gap)))),
+                               static_cast<int>(std::lround(o.top_extension * line_gap)));
   } else {
     BinaryMask marks(lf.roi.w, lf.roi.h);
     for (std::size_t n = 0; n < uv.size(); ++n) FillSquare(marks, uv[n], half[n]);

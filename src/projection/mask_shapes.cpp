@@ -268,6 +268,17 @@ BinaryMask CloseColumns(const BinaryMask& mask, int max_gap) {
   return out;
 }
 
+BinaryMask ExtendColumnTops(const BinaryMask& mask, int rows) {
+  BinaryMask out = mask;
+  if (rows <= 0) return out;
+  for (int x = 0; x < mask.width; ++x) {
+    int top = 0;
+    while (top < mask.height && !mask.at(x, top)) ++top;
+    for (int y = std::max(0, top - rows); y < top && top < mask.height; ++y) out.set(x, y);
+  }
+  return out;
+}
+
 BinaryMask CloseMask(const BinaryMask& mask, int kernel) {
   if (kernel <= 1 || mask.pixels.empty()) return mask;
   kernel |= 1;

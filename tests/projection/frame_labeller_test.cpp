@@ -103,7 +103,7 @@ double BoxIouWithTruth(const Labelled& l, int id) {
 ProjectionOptions Method(const std::string& method, const std::string& shape = "concave") {
   ProjectionOptions o;
   // The mini world is scanned without range noise on a regular grid, so each point stands for
-  // exactly one footprint (the default 0.5 allows for the noise of real and simulated maps).
+  // exactly one footprint (the default 0.35 allows for the noise of real and simulated maps).
   o.point_extent = 1.0;
   o.mask_method = method;
   o.hull_shape = shape;
@@ -164,6 +164,34 @@ TEST(LabelFrame, AFarPoleScannedInSparseLinesGetsOneMaskWithoutGaps) {
   }
   // The ends lose up to half a line spacing each (nothing says how far the pole reaches).
   EXPECT_GE(IouWithTruth(l, kFarPole), 0.7);
+}
+
+TEST(LabelFrame, HullMasksReachHalfALineSpacingAboveTheTopScanLine) {
+  // The far pole's top (4 m, 4.3 deg up) lies between the top line that hits it and the next
+  // line up (0.5 deg, ~6 px higher), which misses it: the mask's top rises by half that gap,
+  // towards the true top, and its foot stays where it was.
+  World w;
+  w.world.AddGround();
+  w.world.AddCylinder({30, 2, 0}, 0.15, 4.0, kFarPole);
+  w.world.Scan({0.0, 0.3, 1.73}, 1.5, 6.0, 0.02, -5, 6.5, 0.5, 60.0, w.map);
+  w.landmarks.landmarks = {MakeLandmark(kFarPole, "pole", {30, 2, 0}, 4.0, 0.3)};
+  ProjectionOptions flat = Method("hull");
+  flat.top_extension = 0.0;
+  ProjectionOptions raised = Method("hull");
+  raised.top_extension = 0.5;
+  const Labelled a = Label(w, flat), b = Label(w, raised);
+  const InstanceMask* pa = Find(a.labels, kFarPole);
+  const InstanceMask* pb = Find(b.labels, kFarPole);
+  ASSERT_NE(pa, nullptr);
+  ASSERT_NE(pb, nullptr);
+  const int true_top = test::InstanceOf(a.truth, a.camera.width, a.camera.height, kFarPole).Box().y;
+  EXPECT_GE(pa->box.y - pb->box.y, 2);
+  EXPECT_LE(pa->box.y - pb->box.y, 4);
+  EXPECT_LT(std::abs(pb->box.y - true_top), std::abs(pa->box.y - true_top));
+  EXPECT_EQ(pa->box.y + pa->box.h, pb->box.y + pb->box.h);
+  EXPECT_EQ(pa->box.x, pb->box.x);
+  EXPECT_EQ(pa->box.w, pb->box.w);
+  EXPECT_GE(IouWithTruth(b, kFarPole), IouWithTruth(a, kFarPole));
 }
 
 TEST(LabelFrame, AHiddenLandmarkGetsNoAnnotation) {

@@ -142,6 +142,27 @@ TEST(MaskShapes, ColumnClosingBridgesShortVerticalGapsOnly) {
   EXPECT_EQ(CloseColumns(m, 0), m);
 }
 
+TEST(MaskShapes, ColumnTopsRiseByTheGivenRowsOnly) {
+  BinaryMask m(5, 12);
+  for (int y = 6; y < 10; ++y) m.set(1, y);  // a column whose top is row 6
+  for (int y = 1; y < 4; ++y) m.set(2, y);   // one whose top is near the mask's edge
+  m.set(3, 5);
+  m.set(3, 9);  // two pixels: only the upper one moves up
+  const BinaryMask raised = ExtendColumnTops(m, 2);
+  for (int y = 4; y < 10; ++y) EXPECT_TRUE(raised.at(1, y)) << y;
+  EXPECT_FALSE(raised.at(1, 3));
+  EXPECT_FALSE(raised.at(1, 10));  // the bottom stays
+  for (int y = 0; y < 4; ++y) EXPECT_TRUE(raised.at(2, y)) << y;  // clipped at row 0
+  EXPECT_TRUE(raised.at(3, 3));
+  for (int y = 6; y < 9; ++y) EXPECT_FALSE(raised.at(3, y)) << y;  // no gap is filled
+  for (int y = 0; y < 12; ++y) {
+    EXPECT_FALSE(raised.at(0, y));  // empty columns stay empty
+    EXPECT_FALSE(raised.at(4, y));
+  }
+  EXPECT_EQ(raised.Area(), m.Area() + 2 + 1 + 2);
+  EXPECT_EQ(ExtendColumnTops(m, 0), m);
+}
+
 TEST(MaskShapes, FillHolesFillsEnclosedPixelsOnly) {
   BinaryMask ring(9, 9);
   for (int i = 1; i < 8; ++i) {

@@ -53,6 +53,10 @@ float VerticalRowGap(const std::vector<Eigen::Vector2f>& points, float quantile 
 /// are set. Bridges the gaps between scan lines without widening the mask.
 BinaryMask CloseColumns(const BinaryMask& mask, int max_gap);
 
+/// Raises every column's top: the `rows` px above its topmost set pixel are set (clipped to
+/// the mask). Columns without a set pixel stay empty.
+BinaryMask ExtendColumnTops(const BinaryMask& mask, int rows);
+
 /// Morphological closing with a disc of diameter `kernel` px (odd; 1 = no change). Pixels near
 /// the mask's own border behave as if the mask continued beyond it.
 BinaryMask CloseMask(const BinaryMask& mask, int kernel);

@@ -59,9 +59,18 @@ struct ProjectionOptions {
   std::string hull_shape = "concave";
   /// In a mask each projected point covers a square of this many footprints (a LiDAR point
   /// stands for the surface around it, so the outermost points lie inside the true outline;
-  /// range noise pushes some outside it, so half a footprint fits best: on the simulated drive
-  /// 0.5 gave mask IoU 0.78 against 0.75 for 1.0 and 0.71 for 1.5) [-].
-  double point_extent = 0.5;
+  /// range noise pushes some outside it, so a third to a half of a footprint fits best: on the
+  /// simulated drive, seed 1, 0.35 gave mask IoU 0.784 against 0.777 for 0.5, 0.759 for 0.75
+  /// and 0.75 for 1.0) [-].
+  double point_extent = 0.35;
+  /// Concave hull masks reach this share of the landmark's median gap between rows of points
+  /// (the scan-line spacing) above the topmost point of each column: the surface the top line
+  /// hit goes on towards the line above, which missed it, and half way is the best guess (it
+  /// goes on much further where the LiDAR's field of view ends). On the simulated drives 0.5
+  /// gave mask IoU 0.792 / 0.870 / 0.821 (seed 1 / plain scene / seed 2) against 0.784 /
+  /// 0.852 / 0.819 without it; 0.25-1.0 were within 0.01. Not below the lowest point: there
+  /// the landmark meets the ground (0.25 there cost 0.02) [-].
+  double top_extension = 0.5;
   /// Hull masks take only a landmark's body; points on thin tilted parts (branches, lamp arms)
   /// are drawn as segments between neighbours along their line, since a hull over them covers
   /// the background between branch and trunk. Neighbourhood (of the landmark's own points) in
@@ -150,6 +159,10 @@ struct ProjectionOptions {
     v.Field("point_extent", point_extent,
             "side of the square each projected point covers in a mask, in footprints [-]",
             Bounds{0.0, 10.0});
+    v.Field("top_extension", top_extension,
+            "concave hull masks reach this share of the landmark's median gap between rows of "
+            "points (the scan-line spacing) above each column's topmost point [-]",
+            Bounds{0.0, 5.0});
     v.Field("thin_part_radius_m", thin_part_radius_m,
             "hull method: neighbourhood in which a landmark point is judged to lie on a thin "
             "part (branch, arm), drawn as segments instead of hulled; 0 = off [m]",
