@@ -172,8 +172,31 @@ void ProcessLandmark(LandmarkFrame& lf, const LandmarkCloud& cloud, const Camera
   const int kernel = hull ? OddKernel(o.concave_edge_factor * spacing_px, o)
                           : OddKernel(o.closing_factor * spacing_px, o);
 
-  // ROI: the points' splats, padded by the kernel (at the top also by the largest top
-  // extension), clipped to the image.
+  // Hulls take the landmark's body; its thin parts are drawn as segments afterwards.
+  const std::vector<std::uint8_t>& thin = cloud.thin.thin;
+  const auto thin_points = std::count(thin.begin(), thin.end(), 1);
+  const bool split = hull && thin.size() == cloud.points.size() && thin_points > 0 &&
+                     thin_points < static_cast<std::ptrdiff_t>(thin.size());
+  const bool concave = hull && o.hull_shape != "convex";
+  // Concave hulls: gaps between the body's rows of points. Scan lines project a fixed angle
+  // apart, often further than the kernel (set by the point spacing along a line): columns are
+  // closed over the typical gap, and the top rises by a share of the median gap (the line
+  // spacing itself). Gaps do not depend on the ROI, so they are taken before it.
+  float row_gap = 0.0f, line_gap = 0.0f;
+  if (concave) {
+    std::vector<Eigen::Vector2f> body;
+    body.reserve(lf.points.size());
+    for (std::size_t i = 0; i < lf.points.size(); ++i) {
+      if (!(split && thin[lf.cloud_index[i]])) body.emplace_back(lf.points[i].u, lf.points[i].v);
+    }
+    const std::vector<float> gaps = VerticalRowGaps(body, {kRowGapQuantile, 0.5f});
+    row_gap = std::min(gaps[0], static_cast<float>(o.max_kernel_px));
+    line_gap = std::min(gaps[1], static_cast<float>(o.max_kernel_px));
+  }
+  const int top_rise = concave ? static_cast<int>(std::lround(o.top_extension * line_gap)) : 0;
+
+  // ROI: the points' splats, padded by the kernel (at the top also by the top rise), clipped
+  // to the image.
   float umin = kNoDepth, umax = -kNoDepth, vmin = kNoDepth, vmax = -kNoDepth;
   for (std::size_t i = 0; i < lf.points.size(); ++i) {
     umin = std::min(umin, lf.points[i].u - lf.splats[i].half_u);
@@ -182,9 +205,7 @@ void ProcessLandmark(LandmarkFrame& lf, const LandmarkCloud& cloud, const Camera
     vmax = std::max(vmax, lf.points[i].v + lf.splats[i].half_v);
   }
   const int x0 = std::max(0, static_cast<int>(std::floor(umin)) - kernel);
-  const int top_pad =
-      hull ? static_cast<int>(std::ceil(o.top_extension * o.max_kernel_px)) : 0;
-  const int y0 = std::max(0, static_cast<int>(std::floor(vmin)) - std::max(kernel, top_pad));
+  const int y0 = std::max(0, static_cast<int>(std::floor(vmin)) - std::max(kernel, top_rise));
   const int x1 = std::min(W - 1, static_cast<int>(std::ceil(umax)) + kernel);
   const int y1 = std::min(H - 1, static_cast<int>(std::ceil(vmax)) + kernel);
   lf.roi = {x0, y0, x1 - x0 + 1, y1 - y0 + 1};
@@ -219,11 +240,6 @@ void ProcessLandmark(LandmarkFrame& lf, const LandmarkCloud& cloud, const Camera
   const auto square_half = [&](std::size_t i) {
     return 0.5f * extent * focal * lf.footprint[i] / lf.points[i].depth;
   };
-  // Hulls take the landmark's body; its thin parts are drawn as segments afterwards.
-  const std::vector<std::uint8_t>& thin = cloud.thin.thin;
-  const auto thin_points = std::count(thin.begin(), thin.end(), 1);
-  const bool split = hull && thin.size() == cloud.points.size() && thin_points > 0 &&
-                     thin_points < static_cast<std::ptrdiff_t>(thin.size());
   for (std::size_t i = 0; i < lf.points.size(); ++i) {
     if (!hull && !lf.visible[i]) continue;
     if (split && thin[lf.cloud_index[i]]) continue;
@@ -233,16 +249,9 @@ void ProcessLandmark(LandmarkFrame& lf, const LandmarkCloud& cloud, const Camera
   if (hull && o.hull_shape == "convex") {
     lf.mask = ConvexHullMask(uv, half, lf.roi.w, lf.roi.h);
   } else if (hull) {
-    // Scan lines project a fixed angle apart, often further than the kernel (set by the point
-    // spacing along a line): close the columns over the typical gap between rows of points.
-    const float row_gap =
-        std::min(VerticalRowGap(uv, kRowGapQuantile), static_cast<float>(o.max_kernel_px));
     const BinaryMask slabs = SlabHull(uv, half, static_cast<float>(kernel), lf.roi.w, lf.roi.h);
-    // The top extension takes the median gap: the line spacing itself, not the larger gaps.
-    const float line_gap =
-        std::min(VerticalRowGap(uv, 0.5f), static_cast<float>(o.max_kernel_px));
-    lf.mask = ExtendColumnTops(FillHoles(CloseColumns(slabs, static_cast<int>(std::ceil(row_gap)))),
-                               static_cast<int>(std::lround(o.top_extension * line_gap)));
+    lf.mask = ExtendColumnTops(
+        FillHoles(CloseColumns(slabs, static_cast<int>(std::ceil(row_gap)))), top_rise);
   } else {
     BinaryMask marks(lf.roi.w, lf.roi.h);
     for (std::size_t n = 0; n < uv.size(); ++n) FillSquare(marks, uv[n], half[n]);

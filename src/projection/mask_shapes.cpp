@@ -231,8 +231,10 @@ BinaryMask SlabHull(const std::vector<Eigen::Vector2f>& points, const std::vecto
   return mask;
 }
 
-float VerticalRowGap(const std::vector<Eigen::Vector2f>& points, float quantile) {
-  if (points.size() < 2) return 0.0f;
+std::vector<float> VerticalRowGaps(const std::vector<Eigen::Vector2f>& points,
+                                   const std::vector<float>& quantiles) {
+  std::vector<float> result(quantiles.size(), 0.0f);
+  if (points.size() < 2) return result;
   std::vector<std::pair<int, float>> by_column;  // (column, v)
   by_column.reserve(points.size());
   for (const auto& p : points) {
@@ -245,11 +247,17 @@ float VerticalRowGap(const std::vector<Eigen::Vector2f>& points, float quantile)
     const float d = by_column[i].second - by_column[i - 1].second;
     if (d >= 1.0f) gaps.push_back(d);
   }
-  if (gaps.empty()) return 0.0f;
-  const float q = std::clamp(quantile, 0.0f, 1.0f);
-  const auto k = static_cast<std::size_t>(q * static_cast<float>(gaps.size() - 1));
-  std::nth_element(gaps.begin(), gaps.begin() + static_cast<std::ptrdiff_t>(k), gaps.end());
-  return gaps[k];
+  if (gaps.empty()) return result;
+  std::sort(gaps.begin(), gaps.end());
+  for (std::size_t n = 0; n < quantiles.size(); ++n) {
+    const float q = std::clamp(quantiles[n], 0.0f, 1.0f);
+    result[n] = gaps[static_cast<std::size_t>(q * static_cast<float>(gaps.size() - 1))];
+  }
+  return result;
+}
+
+float VerticalRowGap(const std::vector<Eigen::Vector2f>& points, float quantile) {
+  return VerticalRowGaps(points, {quantile})[0];
 }
 
 BinaryMask CloseColumns(const BinaryMask& mask, int max_gap) {

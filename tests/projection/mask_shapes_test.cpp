@@ -121,6 +121,12 @@ TEST(MaskShapes, VerticalRowGapIsTheSpacingOfScanLines) {
   }
   EXPECT_NEAR(VerticalRowGap(pts), 4.5f, 1e-3f);
   EXPECT_NEAR(VerticalRowGap(pts, 1.0f), 13.5f, 1e-3f);
+  const std::vector<float> both = VerticalRowGaps(pts, {0.5f, 1.0f, 0.9f});
+  ASSERT_EQ(both.size(), 3u);
+  EXPECT_NEAR(both[0], 4.5f, 1e-3f);
+  EXPECT_NEAR(both[1], 13.5f, 1e-3f);
+  EXPECT_EQ(both[2], VerticalRowGap(pts));
+  EXPECT_EQ(VerticalRowGaps({}, {0.5f, 0.9f}), (std::vector<float>{0.0f, 0.0f}));
   // Points on one row only: no vertical gaps.
   EXPECT_EQ(VerticalRowGap({{1.0f, 3.0f}, {2.0f, 3.0f}, {3.0f, 3.0f}}), 0.0f);
   EXPECT_EQ(VerticalRowGap({}), 0.0f);

@@ -48,6 +48,9 @@ BinaryMask SlabHull(const std::vector<Eigen::Vector2f>& points, const std::vecto
 /// a few pixels apart whatever the distance, more than the point spacing along a line that
 /// sets the other kernels. 0 when there are no such gaps.
 float VerticalRowGap(const std::vector<Eigen::Vector2f>& points, float quantile = 0.9f);
+/// VerticalRowGap for several quantiles at once (one sort of the gaps).
+std::vector<float> VerticalRowGaps(const std::vector<Eigen::Vector2f>& points,
+                                   const std::vector<float>& quantiles);
 
 /// Vertical closing: in every column, unset runs of at most `max_gap` px between two set pixels
 /// are set. Bridges the gaps between scan lines without widening the mask.
