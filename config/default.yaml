@@ -437,6 +437,8 @@ projection:
   thin_part_min_elongation: 3.0
   # thin part: smallest angle of the axis to vertical (vertical shafts are hulled) [deg]
   thin_part_min_tilt_deg: 20.0
+  # thin part: points whose neighbourhood is too small to show a shape are judged again in one this many times wider, and segments link up to that radius (far branches); 1 = off [-]
+  thin_part_wide_factor: 1.75
   # concave hull disc diameter in projected point spacings [-]
   concave_edge_factor: 4.0
   # points method closing kernel in projected point spacings [-]

@@ -201,6 +201,7 @@ LandmarkScene BuildLandmarkScene(const LandmarkSet& set, const PointCloud& map,
   thin.max_spread_m = options.thin_part_max_spread_m;
   thin.min_elongation = options.thin_part_min_elongation;
   thin.min_tilt_deg = options.thin_part_min_tilt_deg;
+  thin.wide_factor = options.thin_part_wide_factor;
 #pragma omp parallel for schedule(dynamic, 1)
   for (std::size_t k = 0; k < clouds.size(); ++k) {
     clouds[k].thin = FindThinParts(clouds[k].points, thin);

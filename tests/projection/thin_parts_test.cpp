@@ -265,6 +265,39 @@ TEST(ThinParts, TooFewNeighboursAreNotThin) {
   EXPECT_EQ(found.links, (std::vector<Link>{{0, 1}, {1, 2}}));
 }
 
+TEST(ThinParts, AFarBranchHitInSparsePatchesIsThinInTheWideNeighbourhood) {
+  // A branch 60 m away: each scan line crossing it leaves a compact patch (four points within
+  // 2 cm), the patches 0.45 m apart along the branch. Within radius_m = 0.3 m a point sees
+  // only its own patch, no line; within 1.75 x 0.3 m it sees the neighbouring patches too.
+  const Eigen::Vector3d axis = Tilted(50);
+  const auto [e1, e2] = Across(axis);
+  Points branch;
+  for (int p = 0; p < 6; ++p) {
+    const Eigen::Vector3d centre = Eigen::Vector3d(1, 2, 3) + 0.45 * p * axis;
+    for (const auto& [a, b] : {std::pair{-1, -1}, {1, -1}, {-1, 1}, {1, 1}}) {
+      branch.push_back((centre + 0.01 * a * e1 + 0.01 * b * e2).cast<float>());
+    }
+  }
+  ThinPartOptions narrow;
+  narrow.wide_factor = 1.0;
+  EXPECT_EQ(CountThin(FindThinParts(branch, narrow)), 0);
+  const ThinParts wide = FindThinParts(branch);  // wide_factor 1.75 by default
+  EXPECT_EQ(CountThin(wide), static_cast<int>(branch.size()));
+  // The segments reach from patch to patch: every patch is linked to the next.
+  for (int p = 0; p + 1 < 6; ++p) {
+    const bool linked = std::any_of(wide.links.begin(), wide.links.end(), [&](const Link& l) {
+      return static_cast<int>(l.first) / 4 == p && static_cast<int>(l.second) / 4 == p + 1;
+    });
+    EXPECT_TRUE(linked) << "patch " << p;
+  }
+  // A trunk judged in a wide neighbourhood is still no thin part.
+  const Tree tree = TreeWithBranch();
+  const Points trunk(tree.points.begin(), tree.points.begin() + static_cast<std::ptrdiff_t>(tree.trunk_points));
+  ThinPartOptions wider;
+  wider.wide_factor = 3.0;
+  EXPECT_EQ(CountThin(FindThinParts(trunk, wider)), 0);
+}
+
 TEST(ThinParts, NeighbourhoodsHoldEveryPointWithinTheRadius) {
   // Points exactly 2.5 cm apart on a line through negative and positive coordinates: within
   // 0.29 m a point has 11 on each side, 23 with itself; only points that far from both ends
@@ -276,10 +309,15 @@ TEST(ThinParts, NeighbourhoodsHoldEveryPointWithinTheRadius) {
   ThinPartOptions options;
   options.radius_m = 0.29;
   options.min_neighbours = 23;
+  options.wide_factor = 1.0;  // one radius (the wide one would judge the ends thin too)
   const ThinParts parts = FindThinParts(line, options);
   for (int k = 0; k < 80; ++k) {
     EXPECT_EQ(parts.thin[k], k >= 11 && k <= 68 ? 1 : 0) << "point " << k;
   }
+  // In the wide neighbourhood (0.29 x 2 m: 23 on each side) the ends reach 23 neighbours too.
+  options.wide_factor = 2.0;
+  const ThinParts wide = FindThinParts(line, options);
+  for (int k = 0; k < 80; ++k) EXPECT_EQ(wide.thin[k], 1) << "point " << k;
 }
 
 TEST(ThinParts, SameInputSameOutputWhateverThePointOrder) {

@@ -84,6 +84,12 @@ struct ProjectionOptions {
   /// Thin part: smallest angle of the main axis to vertical (thin vertical shafts hull well,
   /// and drawn as segments they would lose width) [deg].
   double thin_part_min_tilt_deg = 20.0;
+  /// Thin part: points whose neighbourhood is too small to show a shape are judged again in
+  /// one this many times wider, and segments link up to that radius (a far branch is hit in
+  /// short patches, one per scan line, further apart than thin_part_radius_m). On the simulated drives 1.75
+  /// gave mask / box IoU 0.802 / 0.889 (seed 1) and 0.821 / 0.876 (seed 2) against 0.792 /
+  /// 0.881 and 0.821 / 0.863 without; 1.5 and 2 were between; 1 = off [-].
+  double thin_part_wide_factor = 1.75;
   /// Concave hull: disc diameter in units of the landmark's projected point spacing [-].
   double concave_edge_factor = 4.0;
   /// Points method: closing kernel in units of the projected point spacing [-].
@@ -176,6 +182,11 @@ struct ProjectionOptions {
     v.Field("thin_part_min_tilt_deg", thin_part_min_tilt_deg,
             "thin part: smallest angle of the axis to vertical (vertical shafts are hulled) [deg]",
             Bounds{0.0, 90.0});
+    v.Field("thin_part_wide_factor", thin_part_wide_factor,
+            "thin part: points whose neighbourhood is too small to show a shape are judged again "
+            "in one this many times wider, and segments link up to that radius (far branches); "
+            "1 = off [-]",
+            Bounds{1.0, 10.0});
     v.Field("concave_edge_factor", concave_edge_factor,
             "concave hull disc diameter in projected point spacings [-]", Bounds{1.0, 50.0});
     v.Field("closing_factor", closing_factor,

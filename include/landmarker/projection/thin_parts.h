@@ -25,6 +25,12 @@ struct ThinPartOptions {
   double min_tilt_deg = 20.0;
   /// Fewest neighbours (the point included) to judge a shape [-].
   int min_neighbours = 4;
+  /// Points whose neighbourhood of radius_m is too small to show a shape (fewer than
+  /// min_neighbours points, or spread over less than ~70 % of its diameter) are judged again
+  /// in one this many times wider, and segments link thin points up to that radius: a far
+  /// branch is hit in short patches, one per scan line crossing it, further apart than
+  /// radius_m, so no neighbourhood of that size shows the line. 1 = one radius only [-].
+  double wide_factor = 1.75;
 };
 
 struct ThinParts {
