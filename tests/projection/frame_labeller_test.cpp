@@ -144,16 +144,23 @@ TEST(LabelFrame, ConcaveHullBeatsConvexOnATree) {
             IouWithTruth(Label(w, Method("hull", "convex")), kTree) + 0.03);
 }
 
+// A 4 m pole 30 m away, one LiDAR pass: dense along each line (0.02 deg), 0.5 deg between
+// lines from -5 deg up to `top_deg`.
+World FarPoleInSparseLines(double top_deg) {
+  World w;
+  w.world.AddGround();
+  w.world.AddCylinder({30, 2, 0}, 0.15, 4.0, kFarPole);
+  w.world.Scan({0.0, 0.3, 1.73}, 1.5, 6.0, 0.02, -5, top_deg, 0.5, 60.0, w.map);
+  w.landmarks.landmarks = {MakeLandmark(kFarPole, "pole", {30, 2, 0}, 4.0, 0.3)};
+  return w;
+}
+
 TEST(LabelFrame, AFarPoleScannedInSparseLinesGetsOneMaskWithoutGaps) {
   // One LiDAR pass, dense along each scan line (0.02 deg) but 0.5 deg between lines: at 30 m
   // the lines project ~7 px apart, more than the hull's kernel (5 px, set by the point spacing,
   // which the density estimate puts between the two). The mask must not fall apart into
   // stripes (it did: mask IoU 0.3).
-  World w;
-  w.world.AddGround();
-  w.world.AddCylinder({30, 2, 0}, 0.15, 4.0, kFarPole);
-  w.world.Scan({0.0, 0.3, 1.73}, 1.5, 6.0, 0.02, -5, 5, 0.5, 60.0, w.map);
-  w.landmarks.landmarks = {MakeLandmark(kFarPole, "pole", {30, 2, 0}, 4.0, 0.3)};
+  const World w = FarPoleInSparseLines(5.0);
   const Labelled l = Label(w, Method("hull"));
   const InstanceMask* pole = Find(l.labels, kFarPole);
   ASSERT_NE(pole, nullptr);
@@ -170,11 +177,7 @@ TEST(LabelFrame, HullMasksReachHalfALineSpacingAboveTheTopScanLine) {
   // The far pole's top (4 m, 4.3 deg up) lies between the top line that hits it and the next
   // line up (0.5 deg, ~6 px higher), which misses it: the mask's top rises by half that gap,
   // towards the true top, and its foot stays where it was.
-  World w;
-  w.world.AddGround();
-  w.world.AddCylinder({30, 2, 0}, 0.15, 4.0, kFarPole);
-  w.world.Scan({0.0, 0.3, 1.73}, 1.5, 6.0, 0.02, -5, 6.5, 0.5, 60.0, w.map);
-  w.landmarks.landmarks = {MakeLandmark(kFarPole, "pole", {30, 2, 0}, 4.0, 0.3)};
+  const World w = FarPoleInSparseLines(6.5);
   ProjectionOptions flat = Method("hull");
   flat.top_extension = 0.0;
   ProjectionOptions raised = Method("hull");
