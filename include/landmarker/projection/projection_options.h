@@ -86,9 +86,10 @@ struct ProjectionOptions {
   double thin_part_min_tilt_deg = 20.0;
   /// Thin part: points whose neighbourhood is too small to show a shape are judged again in
   /// one this many times wider, and segments link up to that radius (a far branch is hit in
-  /// short patches, one per scan line, further apart than thin_part_radius_m). On the simulated drives 1.75
-  /// gave mask / box IoU 0.802 / 0.889 (seed 1) and 0.821 / 0.876 (seed 2) against 0.792 /
-  /// 0.881 and 0.821 / 0.863 without; 1.5 and 2 were between; 1 = off [-].
+  /// short patches, one per scan line, further apart than thin_part_radius_m). On the
+  /// simulated drives 1.75 gave mask / box IoU 0.802 / 0.889 (seed 1) and 0.821 / 0.876
+  /// (seed 2) against 0.792 / 0.881 and 0.821 / 0.863 without; 1.5 tied on seed 1 and lost
+  /// box IoU on seed 2 (0.870), 2 lost mask IoU on seed 1 (0.793); 1 = off [-].
   double thin_part_wide_factor = 1.75;
   /// Concave hull: disc diameter in units of the landmark's projected point spacing [-].
   double concave_edge_factor = 4.0;
