@@ -427,6 +427,8 @@ projection:
   hull_shape: "concave"
   # side of the square each projected point covers in a mask, in footprints [-]
   point_extent: 0.35
+  # landmark points far off the plane through their neighbours within this radius (where these form a surface) are pulled back towards it: takes off the outer shell of range noise that a map of many sweeps holds; 0 = off [m]
+  surface_noise_radius_m: 0.0
   # concave hull masks reach this share of the landmark's median gap between rows of points (the scan-line spacing) above each column's topmost point [-]
   top_extension: 0.5
   # hull method: neighbourhood in which a landmark point is judged to lie on a thin part (branch, arm), drawn as segments instead of hulled; 0 = off [m]

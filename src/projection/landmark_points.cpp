@@ -1,4 +1,5 @@
 #include "landmarker/projection/landmark_points.h"
+#include "landmarker/projection/surface_noise.h"
 
 #include "landmarker/core/error.h"
 #include "landmarker/core/log.h"
@@ -202,9 +203,17 @@ LandmarkScene BuildLandmarkScene(const LandmarkSet& set, const PointCloud& map,
   thin.min_elongation = options.thin_part_min_elongation;
   thin.min_tilt_deg = options.thin_part_min_tilt_deg;
   thin.wide_factor = options.thin_part_wide_factor;
+  SurfaceNoiseOptions noise;
+  noise.radius_m = options.surface_noise_radius_m;
 #pragma omp parallel for schedule(dynamic, 1)
   for (std::size_t k = 0; k < clouds.size(); ++k) {
+    // Thin parts are judged on the points as measured: the noise shell comes off the surfaces
+    // afterwards, and a thinner spread must not make a sparse far object a thin part.
     clouds[k].thin = FindThinParts(clouds[k].points, thin);
+    if (noise.radius_m > 0.0) {
+      clouds[k].points = SmoothSurfaceNoise(clouds[k].points, noise).points;
+      FinishBounds(clouds[k]);
+    }
   }
   scene.clouds = std::move(clouds);
   if (scene.fallbacks > 0) {

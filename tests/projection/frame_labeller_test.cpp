@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <random>
 
 namespace landmarker {
 namespace {
@@ -195,6 +196,57 @@ TEST(LabelFrame, HullMasksReachHalfALineSpacingAboveTheTopScanLine) {
   EXPECT_EQ(pa->box.x, pb->box.x);
   EXPECT_EQ(pa->box.w, pb->box.w);
   EXPECT_GE(IouWithTruth(b, kFarPole), IouWithTruth(a, kFarPole));
+}
+
+// A near pole (27 cm thick, 10 m from the camera) mapped by 12 sweeps from six places along
+// the road, every return with 2 cm range noise: the outermost samples of each patch lie
+// outside the true surface, as in a map accumulated from a drive.
+World NoisyNearPole() {
+  World w;
+  w.world.AddGround();
+  const Eigen::Vector3d base(12, 3, 0);
+  w.world.AddCylinder(base, 0.135, 4.0, kPole);
+  std::mt19937 rng(5);
+  std::normal_distribution<double> range_noise(0.0, 0.02);
+  for (double x : {0.0, 2.0, 4.0, 6.0, 8.0, 10.0}) {
+    const Eigen::Vector3d origin(x, 0.3, 1.73);
+    const double bearing = std::atan2(base.y() - origin.y(), base.x() - origin.x()) * 180.0 / M_PI;
+    for (int sweep = 0; sweep < 2; ++sweep) {
+      const std::size_t first = w.map.size();
+      w.world.Scan(origin, bearing - 8, bearing + 8, 0.2, -6, 12, 0.4, 40.0, w.map);
+      for (std::size_t i = first; i < w.map.size(); ++i) {
+        const Eigen::Vector3d p = w.map.points[i].cast<double>();
+        w.map.points[i] = (p + range_noise(rng) * (p - origin).normalized()).cast<float>();
+      }
+    }
+  }
+  w.landmarks.landmarks = {MakeLandmark(kPole, "pole", base, 4.0, 0.27)};
+  return w;
+}
+
+TEST(LabelFrame, PullingRangeNoiseBackMakesANearPoleLessWide) {
+  const World w = NoisyNearPole();
+  ProjectionOptions raw;
+  raw.surface_noise_radius_m = 0.0;
+  ProjectionOptions smoothed;
+  smoothed.surface_noise_radius_m = 0.1;
+  const Labelled a = Label(w, raw), b = Label(w, smoothed);
+  const InstanceMask* pa = Find(a.labels, kPole);
+  const InstanceMask* pb = Find(b.labels, kPole);
+  ASSERT_NE(pa, nullptr);
+  ASSERT_NE(pb, nullptr);
+  const BinaryMask truth = test::InstanceOf(a.truth, a.camera.width, a.camera.height, kPole);
+  const auto extra = [&](const InstanceMask& m) {  // our pixels outside the true pole
+    const BinaryMask full = m.FullMask(a.camera.width, a.camera.height);
+    int n = 0;
+    for (int y = 0; y < a.camera.height; ++y) {
+      for (int x = 0; x < a.camera.width; ++x) n += full.at(x, y) && !truth.at(x, y) ? 1 : 0;
+    }
+    return n;
+  };
+  // Measured: 96 -> 0 pixels outside the pole, mask IoU 0.784 -> 0.810 (its top is not seen).
+  EXPECT_LT(extra(*pb), extra(*pa) / 2);
+  EXPECT_GT(IouWithTruth(b, kPole), IouWithTruth(a, kPole) + 0.01);
 }
 
 TEST(LabelFrame, AHiddenLandmarkGetsNoAnnotation) {

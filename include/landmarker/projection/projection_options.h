@@ -63,6 +63,18 @@ struct ProjectionOptions {
   /// simulated drive, seed 1, 0.35 gave mask IoU 0.784 against 0.777 for 0.5, 0.759 for 0.75
   /// and 0.75 for 1.0) [-].
   double point_extent = 0.35;
+  /// Range noise: a map of many sweeps holds the outermost noise samples of each surface
+  /// patch, which widen the masks of near poles and trunks on the side earlier sweeps hit
+  /// head-on. Each landmark point lying more than half its neighbourhood's spread off the
+  /// plane through its neighbours within this radius (where they form a surface) is pulled
+  /// back to that distance before the masks are made (see surface_noise.h); 0 = off [m].
+  /// Off by default: on the simulated drives with the true landmark points, 0.1 gave mask /
+  /// box IoU 0.805 / 0.890 (seed 1; above 3200 px 0.833 against 0.808), 0.828 / 0.879
+  /// (seed 2) and 0.872 / 0.882 (plain scene) against 0.802 / 0.889, 0.821 / 0.876 and
+  /// 0.870 / 0.879, but with detected landmarks it lost matches at IoU 0.5 (seed 1: our
+  /// annotations without a true counterpart 14.8 % -> 19.2 %) and the large ones gained
+  /// nothing; 0.12 was as good, 0.15 worse, 0.05 finds too few neighbours in a 5 cm map.
+  double surface_noise_radius_m = 0.0;
   /// Concave hull masks reach this share of the landmark's median gap between rows of points
   /// (the scan-line spacing) above the topmost point of each column: the surface the top line
   /// hit goes on towards the line above, which missed it, and half way is the best guess (it
@@ -166,6 +178,11 @@ struct ProjectionOptions {
     v.Field("point_extent", point_extent,
             "side of the square each projected point covers in a mask, in footprints [-]",
             Bounds{0.0, 10.0});
+    v.Field("surface_noise_radius_m", surface_noise_radius_m,
+            "landmark points far off the plane through their neighbours within this radius "
+            "(where these form a surface) are pulled back towards it: takes off the outer "
+            "shell of range noise that a map of many sweeps holds; 0 = off [m]",
+            Bounds{0.0, 1.0});
     v.Field("top_extension", top_extension,
             "concave hull masks reach this share of the landmark's median gap between rows of "
             "points (the scan-line spacing) above each column's topmost point [-]",
