@@ -256,10 +256,6 @@ std::vector<float> VerticalRowGaps(const std::vector<Eigen::Vector2f>& points,
   return result;
 }
 
-float VerticalRowGap(const std::vector<Eigen::Vector2f>& points, float quantile) {
-  return VerticalRowGaps(points, {quantile})[0];
-}
-
 BinaryMask CloseColumns(const BinaryMask& mask, int max_gap) {
   BinaryMask out = mask;
   if (max_gap <= 0) return out;

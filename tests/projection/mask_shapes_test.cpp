@@ -111,7 +111,7 @@ TEST(MaskShapes, ClosingBridgesGapsSmallerThanTheKernel) {
   EXPECT_EQ(CloseMask(m, 1), m);
 }
 
-TEST(MaskShapes, VerticalRowGapIsTheSpacingOfScanLines) {
+TEST(MaskShapes, VerticalRowGapsAreTheSpacingOfScanLines) {
   // Rows of points 4.5 px apart, dense along each row (a pole scanned by a spinning LiDAR),
   // plus one larger hole: the 0.9 quantile is the line spacing, the maximum the hole.
   std::vector<Eigen::Vector2f> pts;
@@ -119,17 +119,15 @@ TEST(MaskShapes, VerticalRowGapIsTheSpacingOfScanLines) {
     if (v > 41.0f && v < 50.0f) continue;  // a 13.5 px hole
     for (float u = 10.0f; u < 15.0f; u += 0.25f) pts.emplace_back(u, v);
   }
-  EXPECT_NEAR(VerticalRowGap(pts), 4.5f, 1e-3f);
-  EXPECT_NEAR(VerticalRowGap(pts, 1.0f), 13.5f, 1e-3f);
-  const std::vector<float> both = VerticalRowGaps(pts, {0.5f, 1.0f, 0.9f});
-  ASSERT_EQ(both.size(), 3u);
-  EXPECT_NEAR(both[0], 4.5f, 1e-3f);
-  EXPECT_NEAR(both[1], 13.5f, 1e-3f);
-  EXPECT_EQ(both[2], VerticalRowGap(pts));
+  const std::vector<float> gaps = VerticalRowGaps(pts, {0.9f, 0.5f, 1.0f});
+  ASSERT_EQ(gaps.size(), 3u);
+  EXPECT_NEAR(gaps[0], 4.5f, 1e-3f);
+  EXPECT_NEAR(gaps[1], 4.5f, 1e-3f);
+  EXPECT_NEAR(gaps[2], 13.5f, 1e-3f);
   EXPECT_EQ(VerticalRowGaps({}, {0.5f, 0.9f}), (std::vector<float>{0.0f, 0.0f}));
   // Points on one row only: no vertical gaps.
-  EXPECT_EQ(VerticalRowGap({{1.0f, 3.0f}, {2.0f, 3.0f}, {3.0f, 3.0f}}), 0.0f);
-  EXPECT_EQ(VerticalRowGap({}), 0.0f);
+  EXPECT_EQ(VerticalRowGaps({{1.0f, 3.0f}, {2.0f, 3.0f}, {3.0f, 3.0f}}, {0.9f}),
+            std::vector<float>{0.0f});
 }
 
 TEST(MaskShapes, ColumnClosingBridgesShortVerticalGapsOnly) {

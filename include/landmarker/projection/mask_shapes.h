@@ -44,11 +44,9 @@ BinaryMask SlabHull(const std::vector<Eigen::Vector2f>& points, const std::vecto
 
 /// The typical vertical gap between the rows of a LiDAR landmark's projected points [px]: in
 /// columns one pixel wide, the gaps between vertically consecutive points (of at least one
-/// pixel), and of those the `quantile`. Scan lines are a fixed angle apart, so they project
-/// a few pixels apart whatever the distance, more than the point spacing along a line that
-/// sets the other kernels. 0 when there are no such gaps.
-float VerticalRowGap(const std::vector<Eigen::Vector2f>& points, float quantile = 0.9f);
-/// VerticalRowGap for several quantiles at once (one sort of the gaps).
+/// pixel), and of those each of the `quantiles` (one sort of the gaps). Scan lines are a fixed
+/// angle apart, so they project a few pixels apart whatever the distance, more than the point
+/// spacing along a line that sets the other kernels. 0 when there are no such gaps.
 std::vector<float> VerticalRowGaps(const std::vector<Eigen::Vector2f>& points,
                                    const std::vector<float>& quantiles);
 
