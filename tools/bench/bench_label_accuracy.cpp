@@ -11,12 +11,15 @@
 //
 // usage: bench_label_accuracy --sim SIM_DIR --labels LABEL_DIR [--map MAP] [--match id|iou]
 //                             [--reach 0.15] [--seed 1] [--dump DIR] [--dump-landmark ID]
-//                             [--worst N] [--edges 1]
+//                             [--worst N] [--edges 1] [--by-landmark 1]
 // --dump DIR writes one diagnostic image per frame (observed truth green, ignored truth grey,
 // ours red); --dump-landmark ID restricts it to one landmark.
 // --edges 1 adds, per size bin of the observed truth, where matched masks differ: signed edge
 // offsets, missed/extra pixels split into lateral ones and ones above/below our mask, and the
 // 1-D box IoU in x and y.
+// --by-landmark 1 lists, per landmark of ours, its annotations, how many matched a true
+// instance (observed part), their mean mask IoU and the true landmarks they matched: with
+// detected landmarks and --match iou it tells false detections from poor masks.
 //        bench_label_accuracy --labelled-map DRIVE OUT.pcd
 // The second form accumulates the drive's scans with their per-point labels (SemanticKITTI,
 // landmark id in the high 16 bits) into a map (first point per 5 cm voxel), so that labelling
@@ -227,6 +230,7 @@ int main(int argc, char** argv) {
   int worst = 0;  // print this many matched pairs with the lowest observed mask IoU
   int dump_landmark = -1;  // --dump-landmark: dump only this landmark's truth and masks
   bool show_edges = false;
+  bool by_landmark = false;
   const std::vector<int> edge_bins = {0, 200, 800, 1 << 30};
   std::vector<EdgeStats> edge_stats(edge_bins.size() - 1);
   for (int i = 1; i + 1 < argc; i += 2) {
@@ -241,6 +245,7 @@ int main(int argc, char** argv) {
     if (key == "--dump-landmark") dump_landmark = std::stoi(value);
     if (key == "--worst") worst = std::stoi(value);
     if (key == "--edges") show_edges = value == "1";
+    if (key == "--by-landmark") by_landmark = value == "1";
   }
   if (sim_dir.empty() || labels_dir.empty()) {
     std::fprintf(stderr, "usage: bench_label_accuracy --sim DIR --labels DIR [--map MAP] [--match id|iou]\n");
@@ -273,6 +278,7 @@ int main(int argc, char** argv) {
 
     MaskEvalTotals all_total, observed_total;
     std::vector<MatchedPair> observed_pairs;
+    std::map<int, int> annotations_of;  // our landmark id -> annotations (observed view)
     std::vector<std::string> pair_where;  // "camera frame" of each observed pair
     for (const auto& entry : fs::directory_iterator(labels_dir / "coco")) {
       if (entry.path().extension() != ".json") continue;
@@ -329,6 +335,7 @@ int main(int argc, char** argv) {
           }
         }
         cam_observed.Add(EvaluateInstances(ours, truth, w, h, observed_ids, ignore, options, &observed_pairs));
+        for (const auto& e : ours) ++annotations_of[e.id];
         pair_where.resize(observed_pairs.size(), fmt::format("{} {}", camera, im.frame));
         if (show_edges) AddEdges(ours, truth, ignore, w, h, edge_stats, edge_bins);
         if (!dump_dir.empty()) {
@@ -381,6 +388,28 @@ int main(int argc, char** argv) {
         edge_stats[0].Print("<200 px");
         edge_stats[1].Print("200..799 px");
         edge_stats[2].Print(">=800 px");
+      }
+      if (by_landmark) {
+        struct Tally {
+          int matched = 0;
+          double iou = 0;
+          std::map<int, int> truth_ids;
+        };
+        std::map<int, Tally> tally;
+        for (const auto& p : observed_pairs) {
+          Tally& t = tally[p.id];
+          ++t.matched;
+          t.iou += p.mask_iou;
+          ++t.truth_ids[p.truth_id];
+        }
+        for (const auto& [id, count] : annotations_of) {
+          const Tally& t = tally[id];
+          std::string matched_ids;
+          for (const auto& [truth_id, n] : t.truth_ids) matched_ids += fmt::format(" {}x{}", truth_id, n);
+          std::printf("  landmark %d: %d annotations, %d matched (mask IoU %.3f), %d unmatched; truth%s\n",
+                      id, count, t.matched, t.matched ? t.iou / t.matched : 0.0, count - t.matched,
+                      matched_ids.empty() ? " none" : matched_ids.c_str());
+        }
       }
       std::vector<std::size_t> order(observed_pairs.size());
       for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
