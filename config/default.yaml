@@ -463,7 +463,7 @@ projection:
   grow_reach_m: 3.0
   # growth: largest gap between connected map points [m]
   grow_step_m: 0.2
-  # growth: only into points this high above the landmark's base (keeps ground, hedges, cars and weeds out) [m]
+  # growth: only into points this high above the landmark's base or the level ground around it, where lower (keeps ground, hedges, cars and weeds out) [m]
   grow_min_height_m: 1.5
   # distorted cameras: keep points up to this factor x the image corners' normalised radius (and only where the distortion is monotonic) [-]
   distortion_radius_factor: 1.15

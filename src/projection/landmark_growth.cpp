@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -18,6 +19,33 @@ bool Inside(const Eigen::Vector3f& p, const Eigen::Vector3f& lo, const Eigen::Ve
   return (p.array() >= lo.array()).all() && (p.array() <= hi.array()).all();
 }
 
+// The ground around a landmark's base: a low percentile of the map's flat, level points (the
+// map index's normals) in a ring around it; nothing when the ring holds none. A landmark's base
+// can stand well above its ground: a far tree's cluster may start where its low branches do
+// (detect's ground ring then sees the branches), and growth above such a base misses them.
+std::optional<float> GroundAround(const MapIndex& index, const Eigen::Vector3d& base) {
+  constexpr float kInner = 0.5f, kOuter = 3.0f;  // ring around the base [m]
+  constexpr float kLevel = 0.9f;                  // |normal z| of a level surface
+  constexpr double kPercentile = 0.1;
+  const Eigen::Vector2f xy = base.head<2>().cast<float>();
+  std::vector<float> z;
+  for (const MapCell& cell : index.cells) {
+    if (cell.lo.x() > xy.x() + kOuter || cell.hi.x() < xy.x() - kOuter ||
+        cell.lo.y() > xy.y() + kOuter || cell.hi.y() < xy.y() - kOuter) {
+      continue;
+    }
+    for (std::uint32_t i = cell.begin; i < cell.end; ++i) {
+      if (std::abs(index.normal[i].z()) < kLevel) continue;
+      const float d2 = (index.points[i].head<2>() - xy).squaredNorm();
+      if (d2 >= kInner * kInner && d2 <= kOuter * kOuter) z.push_back(index.points[i].z());
+    }
+  }
+  if (z.empty()) return std::nullopt;
+  const auto nth = z.begin() + static_cast<std::ptrdiff_t>(kPercentile * static_cast<double>(z.size() - 1));
+  std::nth_element(z.begin(), nth, z.end());
+  return *nth;
+}
+
 // The map points (indices into index.points) one landmark grows into.
 std::vector<std::uint32_t> GrowOne(const LandmarkCloud& cloud, const Landmark& landmark,
                                    const MapIndex& index,
@@ -27,7 +55,9 @@ std::vector<std::uint32_t> GrowOne(const LandmarkCloud& cloud, const Landmark& l
   const int hops = static_cast<int>(std::ceil(o.reach_m / o.step_m - 1e-9));
   const Eigen::Vector3f pad = Eigen::Vector3f::Constant(static_cast<float>(o.reach_m));
   const Eigen::Vector3f lo = cloud.lo - pad, hi = cloud.hi + pad;
-  const float zmin = static_cast<float>(landmark.base.z() + o.min_height_m);
+  float floor_z = static_cast<float>(landmark.base.z());
+  if (const auto ground = GroundAround(index, landmark.base)) floor_z = std::min(floor_z, *ground);
+  const float zmin = floor_z + static_cast<float>(o.min_height_m);
 
   // Candidates in cubes of one step, each cube's points in index order.
   std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> cubes;

@@ -181,6 +181,28 @@ TEST(LandmarkGrowth, OtherLandmarksKeepTheirPointsAndLabelledLandmarksDoNotGrow)
   }
 }
 
+TEST(LandmarkGrowth, ABaseAboveTheGroundDoesNotLiftTheGrowthFloor) {
+  // A far tree's cluster may start where its low branches do, 1.3 m above the ground (detect's
+  // ground ring then sees the branches): growing only above that base + 1.5 m missed its
+  // branch (1.8-2.8 m here). The floor comes from the level map points around the base.
+  Street s = MakeStreet();
+  const LandmarkScene true_base = Build(s, Cylinder(3.0));
+  s.landmarks.landmarks[0].base.z() = 1.3;
+  const LandmarkScene lifted = Build(s, Cylinder(3.0));
+  const auto branch_points = [](const LandmarkCloud& tree) {
+    std::size_t n = 0;
+    for (const auto& p : tree.points) n += p.z() < 2.8f && RadiusFromTrunk(p) > 0.4 ? 1 : 0;
+    return n;
+  };
+  EXPECT_GT(branch_points(true_base.clouds[0]), 10u);
+  EXPECT_EQ(branch_points(lifted.clouds[0]), branch_points(true_base.clouds[0]));
+  // Nothing below the true floor (ground + 1.5 m) was grown: the car beside the trunk stays out.
+  const std::size_t own = Build(s, Cylinder(0.0)).clouds[0].points.size();
+  for (std::size_t n = own; n < lifted.clouds[0].points.size(); ++n) {
+    EXPECT_GE(lifted.clouds[0].points[n].z(), 1.5f - 0.01f);
+  }
+}
+
 TEST(LandmarkGrowth, IsDeterministic) {
   const Street s = MakeStreet();
   const LandmarkScene a = Build(s, Cylinder(3.0)), b = Build(s, Cylinder(3.0));

@@ -125,13 +125,16 @@ struct ProjectionOptions {
   /// Landmark points from clusters or the cylinder grow into the map points connected to them
   /// (detect's clusters miss thin low branches and the lower edge of crowns; the cylinder of a
   /// tree holds only its trunk): map points at most grow_step_m apart, at most grow_reach_m of
-  /// such steps from the landmark's own points, at least grow_min_height_m above its base
-  /// (ground, kerbs, hedges, parked cars and weeds at its foot stay out), not on a planar
-  /// surface (walls, roofs), in no other landmark's voxels. grow_reach_m = 0: no growth [m].
+  /// such steps from the landmark's own points, at least grow_min_height_m above its base or
+  /// above the level ground around it, where that is lower (a far tree's cluster may start at
+  /// its low branches; ground, kerbs, hedges, parked cars and weeds at its foot stay out), not
+  /// on a planar surface (walls, roofs), in no other landmark's voxels. grow_reach_m = 0: no
+  /// growth [m].
   double grow_reach_m = 3.0;
   /// Growth: largest gap between connected map points [m].
   double grow_step_m = 0.2;
-  /// Growth: grown points stand at least this high above the landmark's base [m].
+  /// Growth: grown points stand at least this high above the landmark's base (or the level
+  /// ground around it, where lower) [m].
   double grow_min_height_m = 1.5;
   /// Distorted cameras: accept points whose normalised radius is at most this factor times the
   /// radius of the image corners (and where the distortion polynomial is still monotonic) [-].
@@ -231,8 +234,8 @@ struct ProjectionOptions {
     v.Field("grow_step_m", grow_step_m, "growth: largest gap between connected map points [m]",
             Bounds{0.01, 2.0});
     v.Field("grow_min_height_m", grow_min_height_m,
-            "growth: only into points this high above the landmark's base (keeps ground, hedges, "
-            "cars and weeds out) [m]",
+            "growth: only into points this high above the landmark's base or the level ground "
+            "around it, where lower (keeps ground, hedges, cars and weeds out) [m]",
             Bounds{0.0, 20.0});
     v.Field("distortion_radius_factor", distortion_radius_factor,
             "distorted cameras: keep points up to this factor x the image corners' normalised "
