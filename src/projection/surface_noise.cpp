@@ -1,8 +1,6 @@
 #include "landmarker/projection/surface_noise.h"
 
-#include "landmarker/core/cube_grid.h"
-
-#include <Eigen/Eigenvalues>
+#include "neighbourhood_shape.h"
 
 #include <algorithm>
 #include <cmath>
@@ -17,21 +15,10 @@ SurfaceNoiseResult SmoothSurfaceNoise(const std::vector<Eigen::Vector3f>& points
   const float radius = static_cast<float>(o.radius_m);
   const CubeGrid grid(points, radius);
   for (std::size_t i = 0; i < points.size(); ++i) {
-    // Moments about the point itself (offsets are small: no cancellation).
-    int count = 0;
-    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();
-    grid.ForEachNeighbour(points[i], radius, [&](std::uint32_t, const Eigen::Vector3f& d) {
-      const Eigen::Vector3d e = d.cast<double>();
-      ++count;
-      sum += e;
-      outer += e * e.transpose();
-    });
-    if (count < o.min_neighbours) continue;
-    const Eigen::Vector3d mean = sum / count;
-    const Eigen::Matrix3d cov = outer / count - mean * mean.transpose();
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
-    eig.computeDirect(cov);  // ascending eigenvalues
+    const NeighbourhoodShape shape = ShapeAround(grid, points[i], radius);
+    if (shape.count < o.min_neighbours) continue;
+    const auto& eig = shape.eig;  // ascending eigenvalues
+    const Eigen::Vector3d& mean = shape.mean;
     const double across = std::sqrt(std::max(eig.eigenvalues()(0), 0.0));
     const double in_plane = std::sqrt(std::max(eig.eigenvalues()(1), 0.0));
     // A surface: wide in the plane (one scan line alone is a line, and any plane holds it)

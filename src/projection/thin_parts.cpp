@@ -1,8 +1,6 @@
 #include "landmarker/projection/thin_parts.h"
 
-#include "landmarker/core/cube_grid.h"
-
-#include <Eigen/Eigenvalues>
+#include "neighbourhood_shape.h"
 
 #include <algorithm>
 #include <cmath>
@@ -21,21 +19,9 @@ void JudgeShapes(const std::vector<Eigen::Vector3f>& points, const CubeGrid& gri
                  std::vector<std::uint8_t>& thin, std::vector<Eigen::Vector3f>& axis) {
   for (std::uint32_t i = 0; i < points.size(); ++i) {
     if (!judge[i]) continue;
-    // Moments about the point itself (offsets are small: no cancellation in float sums).
-    int count = 0;
-    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();
-    grid.ForEachNeighbour(points[i], radius, [&](std::uint32_t, const Eigen::Vector3f& d) {
-      const Eigen::Vector3d e = d.cast<double>();
-      ++count;
-      sum += e;
-      outer += e * e.transpose();
-    });
-    if (count < o.min_neighbours) continue;
-    const Eigen::Vector3d mean = sum / count;
-    const Eigen::Matrix3d cov = outer / count - mean * mean.transpose();
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
-    eig.computeDirect(cov);  // ascending eigenvalues
+    const NeighbourhoodShape shape = ShapeAround(grid, points[i], radius);
+    if (shape.count < o.min_neighbours) continue;
+    const auto& eig = shape.eig;  // ascending eigenvalues
     const double across = std::sqrt(std::max(eig.eigenvalues()(1), 0.0));
     const double along = std::sqrt(std::max(eig.eigenvalues()(2), 0.0));
     const double tilt_deg =
