@@ -149,7 +149,13 @@ class YamlApplier : public FieldVisitor {
   void RejectUnknown() const {
     if (!node_.IsMap()) return;
     for (const auto& item : node_) {
-      const std::string key = item.first.as<std::string>();
+      // A YAML key may be a map or a list ("? {a: 1}: 2"); ours are plain names.
+      if (!item.first.IsScalar()) {
+        throw ConfigError(fmt::format("{}: a key {}is not a plain name (got {})", source_,
+                                      prefix_.empty() ? "" : fmt::format("in '{}' ", prefix_.substr(0, prefix_.size() - 1)),
+                                      item.first.IsSequence() ? "a list" : item.first.IsMap() ? "a map" : "nothing"));
+      }
+      const std::string key = item.first.Scalar();
       if (known_.count(key)) continue;
       const std::string full = prefix_ + key;
       throw ConfigError(fmt::format("{}: unknown key '{}'{}", source_, full, Suggest(full, all_paths_)));

@@ -61,6 +61,16 @@ TEST(Config, UnknownSectionIsAnError) {
               HasSubstr("unknown key 'nosuchsection'"));
 }
 
+TEST(Config, AKeyThatIsNoPlainNameIsAnError) {
+  // YAML allows maps and lists as keys; they used to escape as yaml-cpp's bad conversion
+  // (found by the config fuzzer: "io:\n? format: x\n").
+  Config config;
+  EXPECT_THAT(ConfigErrorOf([&] { ApplyConfigYaml(config, "io:\n  ? {format: 1}\n  : 2\n", "k.yaml"); }),
+              HasSubstr("k.yaml: a key in 'io' is not a plain name (got a map)"));
+  EXPECT_THAT(ConfigErrorOf([&] { ApplyConfigYaml(config, "? [a, b]\n: 1\n", "k.yaml"); }),
+              HasSubstr("k.yaml: a key is not a plain name (got a list)"));
+}
+
 TEST(Config, WrongTypeNamesKeyAndRange) {
   Config config;
   const std::string message =
