@@ -1,0 +1,4 @@
+io:
+?  format:ÿÿÿÿÿÿÿÿÿÿÿÿÿÿ*ÿÿÿÿÿÿÿÿÿÿweep_peformat:.1o:
+?  format:ÿÿÿÿÿÿÿÿÿÿÿÿÿÿ*ÿÿÿÿÿÿÿÿÿÿweep_peformat:.1
+
