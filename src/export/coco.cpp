@@ -7,8 +7,10 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <limits>
 #include <map>
 #include <set>
+#include <type_traits>
 
 namespace landmarker {
 namespace {
@@ -50,9 +52,26 @@ ordered_json AnnotationJson(const CocoAnnotation& a) {
   return j;
 }
 
+// An integer field given as a float must be a whole number the type holds: nlohmann converts
+// 1e94 to an integer without a check (undefined behaviour; found by the coco fuzzer).
+template <class T>
+bool FitsInteger(const json& value) {
+  if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
+    if (!value.is_number_float()) return true;
+    const double x = value.get<double>();
+    const double lo = static_cast<double>(std::numeric_limits<T>::lowest());
+    const double hi = std::ldexp(1.0, std::numeric_limits<T>::digits);  // one past the largest
+    return std::isfinite(x) && x == std::trunc(x) && x >= lo && x < hi;
+  }
+  return true;
+}
+
 template <class T>
 T Get(const json& object, const char* key, const std::string& source, const std::string& where) {
   if (!object.contains(key)) throw InputError(source, fmt::format("{}: missing '{}'", where, key));
+  if (!FitsInteger<T>(object.at(key))) {
+    throw InputError(source, fmt::format("{}: '{}' is not an integer in range", where, key));
+  }
   try {
     return object.at(key).get<T>();
   } catch (const json::exception&) {
@@ -63,6 +82,7 @@ T Get(const json& object, const char* key, const std::string& source, const std:
 template <class T>
 T GetOr(const json& object, const char* key, T fallback) {
   if (!object.contains(key) || object.at(key).is_null()) return fallback;
+  if (!FitsInteger<T>(object.at(key))) return fallback;
   try {
     return object.at(key).get<T>();
   } catch (const json::exception&) {
