@@ -101,7 +101,10 @@ SegmentationResult Segment(const PointCloud& map, const SegmentationOptions& opt
     return size < options.clustering.min_points || size > options.clustering.max_points;
   });
 
-  const MapContext context(inliers, {}, options.geometry);
+  // The local ground comes from every finite point, not only the inliers: outlier removal drops
+  // the sparse ground far from the sensor, and the ring around a far tree then holds only its
+  // low branches, which lifted its ground (and shortened it) by 1.3 m on a simulated drive.
+  const MapContext context(map.points, valid, options.geometry);
   result.clusters.resize(clusters.size());
 #pragma omp parallel for schedule(dynamic, 4)
   for (std::int64_t c = 0; c < static_cast<std::int64_t>(clusters.size()); ++c) {

@@ -1,11 +1,14 @@
 #include "landmarker/segmentation/segment.h"
 
+#include "landmarker/segmentation/outliers.h"
+
 #include "scenes.h"
 #include "test_support.h"
 
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace landmarker {
@@ -80,6 +83,35 @@ TEST(Segment, FloatingPoleFootIsOccludedOnlyNextToSomethingThatHidesIt) {
     EXPECT_EQ(StandsOnGround(g, 0.5, 2.0), hidden);
     EXPECT_TRUE(StandsOnGround(g, 1.5, 0.0));
   }
+}
+
+// Far from the sensor the ground is sparse: outlier removal drops it, while a pole there and a
+// low arm of it (a branch, a sign's bracket) are dense enough to stay. The pole's ground must
+// still come from that sparse ground, not from the arm, the only thing left around it.
+TEST(Segment, SparseFarGroundThatOutlierRemovalDropsStillGivesTheGround) {
+  PointCloud map;
+  test::AddPlane(map.points, -8, 8, -8, 8, 0.0, 0.08, 0.01, 1);     // near the sensor: dense
+  test::AddPlane(map.points, 24, 36, -6, 6, 0.0, 0.6, 0.01, 2);     // far: a point per 0.6 m
+  test::AddCylinder(map.points, 30, 0, 0.1, 0.0, 5.0, 0.05, 16, 0.003, 3);
+  for (double x = 30.2; x <= 32.0; x += 0.02) {                     // the arm, 1.5 m up
+    for (double dz : {0.0, 0.03, 0.06}) map.points.emplace_back(x, 0.1, 1.5 + dz);
+  }
+  // The premise: outlier removal keeps none of the far ground.
+  const OutlierResult outliers = RemoveOutliers(map.points, OutlierOptions{});
+  const auto far_ground_kept = std::count_if(outliers.kept.begin(), outliers.kept.end(), [&](auto i) {
+    const Eigen::Vector3f& p = map.points[i];
+    return p.x() > 24 && std::abs(p.x() - 30) > 0.3 && p.z() < 0.1;
+  });
+  EXPECT_EQ(far_ground_kept, 0);
+
+  const SegmentationResult result = Segment(map, {});
+  const Cluster* pole = ClusterNear(result, 30, 0);
+  ASSERT_NE(pole, nullptr);
+  const ClusterGeometry& g = pole->geometry;
+  EXPECT_TRUE(g.ground_found);
+  EXPECT_NEAR(g.ground_z, 0.0, 0.05);   // 1.5 (the arm) when the ground came from the inliers
+  EXPECT_NEAR(g.height, 5.0, 0.15);
+  EXPECT_LT(g.base_gap, 0.3);
 }
 
 TEST(Segment, FragmentedPoleIsStitched) {
