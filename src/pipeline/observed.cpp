@@ -1,16 +1,39 @@
 #include "landmarker/pipeline/observed.h"
 
+#include "landmarker/core/error.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <map>
+#include <unordered_map>
 #include <vector>
 
 namespace landmarker {
+namespace {
+
+/// Per landmark id: the highest z of the map points labelled with it (map frame).
+std::unordered_map<int, double> LabelledTops(const PointCloud& map) {
+  std::unordered_map<int, double> top;
+  for (std::size_t i = 0; i < map.size(); ++i) {
+    const int id = static_cast<int>(map.label[i] >> 16);
+    if (id == 0 || !map.points[i].allFinite()) continue;
+    const double z = map.origin.z() + map.points[i].z();
+    auto [it, added] = top.emplace(id, z);
+    if (!added) it->second = std::max(it->second, z);
+  }
+  return top;
+}
+
+}  // namespace
 
 LandmarkSet ObservedLandmarks(const LandmarkSet& truth, const PointCloud& map,
                               const ObservedOptions& options) {
+  if (options.seen_heights && !map.has_label()) {
+    throw Error(ErrorKind::kInput, "seen heights need a map whose points carry their landmark's "
+                                   "id (a label field); this map has none");
+  }
   const double cell = std::max(options.radius, 1e-3);
   auto key = [&](double x, double y) {
     return std::make_pair(static_cast<std::int64_t>(std::floor(x / cell)),
@@ -41,6 +64,7 @@ LandmarkSet ObservedLandmarks(const LandmarkSet& truth, const PointCloud& map,
       }
     }
   }
+  const auto tops = options.seen_heights ? LabelledTops(map) : std::unordered_map<int, double>{};
   LandmarkSet observed = truth;
   observed.landmarks.clear();
   for (std::size_t k = 0; k < n; ++k) {
@@ -48,7 +72,13 @@ LandmarkSet ObservedLandmarks(const LandmarkSet& truth, const PointCloud& map,
     for (float z : disc_z[k]) ground = std::min(ground, z);
     int count = 0;
     for (float z : disc_z[k]) count += z > ground + options.min_height;
-    if (count >= options.min_points) observed.landmarks.push_back(truth.landmarks[k]);
+    if (count < options.min_points) continue;
+    Landmark landmark = truth.landmarks[k];
+    if (const auto top = tops.find(landmark.id); top != tops.end()) {
+      const double base_z = truth.map_offset.z() + landmark.base.z();
+      landmark.height = std::clamp(top->second - base_z, 0.0, landmark.height);
+    }
+    observed.landmarks.push_back(std::move(landmark));
   }
   return observed;
 }

@@ -144,6 +144,45 @@ TEST(EvalCli, TableJsonAndErrors) {
   EXPECT_THAT(r.err, HasSubstr("once per scan"));
 }
 
+// --seen-heights scores a height against what the labelled map saw of the landmark.
+TEST(EvalCli, SeenHeightsComeFromTheLabelledMap) {
+  const fs::path dir = test::ScratchDir();
+  PointCloud map;
+  test::AddPlane(map.points, -3, 3, -3, 3, 0.0, 0.1, 0.0, 1);
+  map.label.assign(map.size(), 40u);
+  test::AddCylinder(map.points, 0, 0, 0.1, 0.0, 3.0, 0.1, 8, 0.0, 2);  // seen to 3 m of its 8
+  map.label.resize(map.size(), 80u | 1u << 16);
+  WriteCloud(dir / "labelled.pcd", map);
+  PointCloud unlabelled = map;
+  unlabelled.label.clear();
+  WriteCloud(dir / "plain.pcd", unlabelled);
+  WriteFileAtomic(dir / "gt.json", R"({"landmarks": [{"id": 1, "class": "pole", "centroid": [0, 0, 4],
+      "base": [0, 0, 0], "height": 8.0}]})");
+  WriteFileAtomic(dir / "det.json", R"({"landmarks": [{"id": 5, "class": "pole", "centroid": [0.1, 0, 1.5],
+      "height": 3.25}]})");
+  auto eval = [&](const std::string& map_name, bool seen) {
+    std::vector<std::string> args = {"eval", "--landmarks", (dir / "det.json").string(),
+                                     "--ground-truth", (dir / "gt.json").string(), "--observed-in",
+                                     (dir / map_name).string(), "--json"};
+    if (seen) args.push_back("--seen-heights");
+    return test::RunCli(args);
+  };
+  auto r = eval("labelled.pcd", false);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NEAR(nlohmann::json::parse(r.out)["classes"][0]["median_height_error"].get<double>(), 4.75, 1e-3);
+  r = eval("labelled.pcd", true);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NEAR(nlohmann::json::parse(r.out)["classes"][0]["median_height_error"].get<double>(), 0.25, 1e-3);
+  r = eval("plain.pcd", true);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("plain.pcd"));
+  EXPECT_THAT(r.err, HasSubstr("label"));
+  r = test::RunCli({"eval", "--landmarks", (dir / "det.json").string(), "--ground-truth",
+                    (dir / "gt.json").string(), "--seen-heights"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("--observed-in"));
+}
+
 TEST(GroundTruthCli, FromASemanticKittiScan) {
   LANDMARKER_REQUIRE_DATA(scan, "semantickitti_seq07/velodyne/000000.bin");
   const fs::path dir = test::ScratchDir();

@@ -1,4 +1,6 @@
 #include "landmarker/pipeline/evaluation.h"
+
+#include "landmarker/core/error.h"
 #include "landmarker/pipeline/observed.h"
 
 #include "../segmentation/scenes.h"
@@ -182,6 +184,50 @@ TEST(ObservedLandmarks, OnlyLandmarksWithPointsAboveTheGroundCount) {
   strict.min_points = 10000;
   EXPECT_TRUE(ObservedLandmarks(truth, map, strict).landmarks.empty());
   EXPECT_TRUE(ObservedLandmarks(truth, PointCloud{}).landmarks.empty());
+}
+
+// The map saw a tall pole only up to 3 m (its top was above the LiDAR's view) and a short one
+// whole; seen heights score a detection against those parts, never above the true height.
+TEST(ObservedLandmarks, SeenHeightsAreWhatTheLabelledMapSawOfEachLandmark) {
+  PointCloud map;
+  test::AddPlane(map.points, -10, 10, -10, 10, 0.2, 0.05, 0.0, 1);
+  map.label.assign(map.size(), 40u);  // road, no landmark
+  auto add_pole = [&](double x, double y, double z1, std::uint32_t id) {
+    const std::size_t before = map.size();
+    test::AddCylinder(map.points, x, y, 0.1, 0.2, z1, 0.1, 8, 0.0, 2);
+    map.label.resize(map.size(), 80u | id << 16);
+    return map.size() - before;
+  };
+  add_pole(2, 3, 3.2, 7);    // 8 m tall, seen to 3 m above its base
+  add_pole(-4, 1, 2.7, 8);   // 2 m tall, but labelled points reach 2.5 m (a sign on top)
+  add_pole(6, -2, 4.2, 0);   // no id: keeps its height
+  LandmarkSet truth;
+  truth.map_offset = {0.0, 0.0, 0.0};
+  truth.landmarks = {At(7, "pole", 2, 3, 8.0), At(8, "pole", -4, 1, 2.0), At(9, "pole", 6, -2, 5.0)};
+  for (Landmark& l : truth.landmarks) l.base = {l.centroid.x(), l.centroid.y(), 0.2};
+
+  const LandmarkSet plain = ObservedLandmarks(truth, map);
+  ASSERT_EQ(plain.landmarks.size(), 3u);
+  EXPECT_DOUBLE_EQ(plain.landmarks[0].height, 8.0);  // off by default
+
+  ObservedOptions seen;
+  seen.seen_heights = true;
+  const LandmarkSet cut = ObservedLandmarks(truth, map, seen);
+  ASSERT_EQ(cut.landmarks.size(), 3u);
+  EXPECT_NEAR(cut.landmarks[0].height, 3.0, 1e-4);
+  EXPECT_DOUBLE_EQ(cut.landmarks[1].height, 2.0);  // never above the true height
+  EXPECT_DOUBLE_EQ(cut.landmarks[2].height, 5.0);
+
+  // The map's origin applies: the same map 100 m up, the ground truth with it.
+  PointCloud lifted = map;
+  lifted.origin = {0.0, 0.0, 100.0};
+  LandmarkSet lifted_truth = truth;
+  lifted_truth.map_offset = {0.0, 0.0, 100.0};
+  EXPECT_NEAR(ObservedLandmarks(lifted_truth, lifted, seen).landmarks[0].height, 3.0, 1e-4);
+
+  PointCloud unlabelled = map;
+  unlabelled.label.clear();
+  EXPECT_THROW(ObservedLandmarks(truth, unlabelled, seen), Error);
 }
 
 }  // namespace

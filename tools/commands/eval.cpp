@@ -53,11 +53,17 @@ int RunEval(Invocation& invocation) {
   ObservedOptions observed;
   observed.min_points = static_cast<int>(invocation.GetInt("--min-points", observed.min_points));
   if (observed.min_points < 1) throw UsageError("--min-points must be >= 1");
+  observed.seen_heights = invocation.Has("--seen-heights");
+  if (observed.seen_heights && map_paths.empty()) throw UsageError("--seen-heights needs --observed-in");
   std::vector<EvaluationPair> pairs;
   for (std::size_t i = 0; i < landmarks_paths.size(); ++i) {
     EvaluationPair pair{ReadLandmarksJson(landmarks_paths[i]), ReadLandmarksJson(truth_paths[i])};
     if (!map_paths.empty()) {
       const CloudReadResult map = ReadCloudFile(map_paths[i]);
+      if (observed.seen_heights && !map.cloud.has_label()) {
+        throw InputError(map_paths[i], "--seen-heights needs a map with a label field (landmark id "
+                                       "in the upper 16 bits: bench_label_accuracy --labelled-map)");
+      }
       const std::size_t before = pair.ground_truth.landmarks.size();
       pair.ground_truth = ObservedLandmarks(pair.ground_truth, map.cloud, observed);
       LogInfo("{}: {} of {} ground-truth landmarks observed (>= {} points within {} m)",
@@ -87,7 +93,9 @@ const bool kRegistered = Register({
         "Make ground truth from labelled scans with 'landmarker gt-from-labels'. --observed-in\n"
         "MAP scores only the ground truth the map observed (at least --min-points map points\n"
         "more than 0.5 m above the ground within 0.5 m of it): a simulator lists landmarks\n"
-        "seen from far away that a cropped map never holds. Several scans: repeat --landmarks\n"
+        "seen from far away that a cropped map never holds. --seen-heights (with a MAP whose\n"
+        "points carry their landmark's id, as the simulator labels them) scores heights against\n"
+        "the part of each landmark the map saw, not its true top. Several scans: repeat --landmarks\n"
         "and --ground-truth (and --observed-in) once per scan, in the same order; each scan is\n"
         "matched on its own and the figures are pooled.",
     .options = {{"--landmarks", "FILE", "detected landmarks.json (required; one per scan)", true},
@@ -99,6 +107,7 @@ const bool kRegistered = Register({
                 {"--alias", "FROM=TO", "score class FROM as TO in both files", true},
                 {"--observed-in", "MAP", "score only ground truth this map observed", true},
                 {"--min-points", "N", "points a landmark needs in MAP to count (default 20)"},
+                {"--seen-heights", "", "true heights cut to what MAP saw (needs labels in MAP)"},
                 {"--json", "", "machine-readable output"}},
     .run = RunEval,
 });
