@@ -41,7 +41,8 @@ std::optional<float> GroundAround(const MapIndex& index, const Eigen::Vector3d& 
     }
   }
   if (z.empty()) return std::nullopt;
-  const auto nth = z.begin() + static_cast<std::ptrdiff_t>(kPercentile * static_cast<double>(z.size() - 1));
+  const auto rank = static_cast<std::ptrdiff_t>(kPercentile * static_cast<double>(z.size() - 1));
+  const auto nth = z.begin() + rank;
   std::nth_element(z.begin(), nth, z.end());
   return *nth;
 }

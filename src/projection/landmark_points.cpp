@@ -1,8 +1,8 @@
 #include "landmarker/projection/landmark_points.h"
-#include "landmarker/projection/surface_noise.h"
 
 #include "landmarker/core/error.h"
 #include "landmarker/core/log.h"
+#include "landmarker/projection/surface_noise.h"
 #include "landmark_growth.h"
 
 #include <fmt/format.h>
