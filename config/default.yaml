@@ -140,7 +140,9 @@ outliers:
 # and bushes. 'consistent' orientation needs no viewpoint and is right for maps.
 # Points whose radius_large neighbourhood is a vertical line (linearity >= line_linearity,
 # axis within line_max_tilt_deg of vertical) are kept too: free-standing thin poles, whose
-# |DoN| is near 0 above the ground. line_linearity 1 turns this off.
+# |DoN| is near 0 above the ground. line_linearity 1 turns this off. Likewise points
+# whose radius_small neighbourhood is a vertical line (small_line_linearity): a thin post
+# under a sign board, whose large neighbourhood the board makes a plane.
 don:
   # small normal radius [m]; about the cross-section of the objects to keep
   radius_small: 0.2
@@ -158,6 +160,8 @@ don:
   line_linearity: 0.9
   # ... and whose line is within this angle of vertical [deg]
   line_max_tilt_deg: 15.0
+  # also keep points whose radius_small neighbourhood is a vertical line this straight (a post under a sign board) [0-1]; 1 = off
+  small_line_linearity: 1.0
 
 # Euclidean clustering of the DoN points. tolerance is the trade-off of the method: large
 # enough to keep a sparse pole (far from the sensor: vertical ring spacing) in one piece,

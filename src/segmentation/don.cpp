@@ -32,7 +32,10 @@ DonResult ComputeDon(const std::vector<Eigen::Vector3f>& points, const DonOption
   NormalOptions small;
   small.radius = options.radius_small;
   small.viewpoint = viewpoint;
-  const std::vector<Eigen::Vector3f> n_small = EstimateNormals(points, small);
+  const bool small_lines = options.small_line_linearity < 1.0;
+  const NormalsAndShape shape_small = small_lines ? EstimateNormalsAndShape(points, small)
+                                                  : NormalsAndShape{EstimateNormals(points, small), {}, {}};
+  const std::vector<Eigen::Vector3f>& n_small = shape_small.normals;
   result.seconds_small = SecondsSince(start);
 
   start = std::chrono::steady_clock::now();
@@ -55,8 +58,10 @@ DonResult ComputeDon(const std::vector<Eigen::Vector3f>& points, const DonOption
   }
   const float min_axis_z = static_cast<float>(std::cos(options.line_max_tilt_deg * M_PI / 180.0));
   const auto on_vertical_line = [&](std::size_t i) {
-    return lines && shape_large.linearity[i] >= options.line_linearity &&
-           shape_large.axis_vertical[i] >= min_axis_z;
+    return (lines && shape_large.linearity[i] >= options.line_linearity &&
+            shape_large.axis_vertical[i] >= min_axis_z) ||
+           (small_lines && shape_small.linearity[i] >= options.small_line_linearity &&
+            shape_small.axis_vertical[i] >= min_axis_z);
   };
   for (std::size_t i = 0; i < points.size(); ++i) {
     if (result.magnitude[i] > options.threshold) {

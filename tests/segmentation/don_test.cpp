@@ -102,6 +102,7 @@ TEST(Don, KeepsFreeStandingThinPoleByItsVerticalLine) {
   };
   DonOptions by_don_only;
   by_don_only.line_linearity = 1.0;
+  by_don_only.small_line_linearity = 1.0;
   const DonResult plain = ComputeDon(points, by_don_only);
   EXPECT_LT(kept_share(plain, ground_end, pole_end, 2.5f), 0.3);
   EXPECT_EQ(plain.kept_as_line, 0u);
@@ -115,6 +116,47 @@ TEST(Don, KeepsFreeStandingThinPoleByItsVerticalLine) {
               kept_share(plain, pole_end, points.size(), 0.0f), 1e-9);
   EXPECT_NEAR(kept_share(with_lines, 0, ground_end, -1.0f), kept_share(plain, 0, ground_end, -1.0f),
               1e-9);
+}
+
+// A thin post under a sign board (seed 11's missed sign post): the board fills the post's large
+// neighbourhood with a vertical plane facing the same way as the post's side, so both normals
+// agree and |DoN| drops the post, and the board makes that neighbourhood no line. Its small
+// neighbourhood still is one: small_line_linearity keeps it, and neither the board nor the
+// ground.
+TEST(Don, KeepsAThinPostUnderASignBoardByItsSmallVerticalLine) {
+  std::vector<Eigen::Vector3f> points;
+  test::AddPlane(points, -8, 8, -8, 8, 0.0, 0.08, 0.01, 1);
+  const std::size_t ground_end = points.size();
+  AddPoleSeenFromOneSide(points, 0.0, 0.0, 0.03, 0.05, 2.0);
+  const std::size_t post_end = points.size();
+  for (double y = -0.6; y <= 0.6; y += 0.03) {
+    for (double z = 2.0; z <= 2.8; z += 0.03) points.emplace_back(0.05f, static_cast<float>(y), static_cast<float>(z));
+  }
+  auto kept_share = [&](const DonResult& don, std::size_t begin, std::size_t end, float z0, float z1) {
+    std::vector<bool> kept(points.size(), false);
+    for (auto i : don.kept) kept[i] = true;
+    std::size_t all = 0, in = 0;
+    for (std::size_t i = begin; i < end; ++i) {
+      if (points[i].z() < z0 || points[i].z() > z1) continue;
+      ++all;
+      in += kept[i];
+    }
+    return static_cast<double>(in) / static_cast<double>(std::max<std::size_t>(all, 1));
+  };
+  const DonResult before = ComputeDon(points, {});  // off by default
+  DonOptions on;
+  on.small_line_linearity = 0.95;
+  const DonResult with_small_lines = ComputeDon(points, on);
+  std::printf("post 0.5-1.8 m kept: %.2f without, %.2f with the small-line rule\n",
+              kept_share(before, ground_end, post_end, 0.5f, 1.8f),
+              kept_share(with_small_lines, ground_end, post_end, 0.5f, 1.8f));
+  EXPECT_LT(kept_share(before, ground_end, post_end, 0.5f, 1.8f), 0.5);
+  EXPECT_GT(kept_share(with_small_lines, ground_end, post_end, 0.5f, 1.8f), 0.95);
+  EXPECT_EQ(with_small_lines.magnitude, before.magnitude);
+  EXPECT_NEAR(kept_share(with_small_lines, post_end, points.size(), 0.0f, 9.0f),
+              kept_share(before, post_end, points.size(), 0.0f, 9.0f), 1e-9);
+  EXPECT_NEAR(kept_share(with_small_lines, 0, ground_end, -1.0f, 9.0f),
+              kept_share(before, 0, ground_end, -1.0f, 9.0f), 1e-9);
 }
 
 TEST(Don, MatchesPclOnARealScan) {

@@ -5,7 +5,8 @@
 // signs). Points with |DoN| > threshold are kept, and so are points whose large neighbourhood is
 // a vertical line: the upper part of a free-standing thin pole is a line at both radii, a line
 // has no defined normal, and both normals then come out alike (|DoN| near 0) although the point
-// is exactly what the stage should keep.
+// is exactly what the stage should keep. Under a sign board the large neighbourhood is the
+// board's plane, not a line, so the same test is also made on the small neighbourhood.
 
 #include "landmarker/config/fields.h"
 
@@ -26,7 +27,9 @@ struct DonOptions {
       "and bushes. 'consistent' orientation needs no viewpoint and is right for maps.\n"
       "Points whose radius_large neighbourhood is a vertical line (linearity >= line_linearity,\n"
       "axis within line_max_tilt_deg of vertical) are kept too: free-standing thin poles, whose\n"
-      "|DoN| is near 0 above the ground. line_linearity 1 turns this off.";
+      "|DoN| is near 0 above the ground. line_linearity 1 turns this off. Likewise points\n"
+      "whose radius_small neighbourhood is a vertical line (small_line_linearity): a thin post\n"
+      "under a sign board, whose large neighbourhood the board makes a plane.";
   /// Radius of the small-scale normals [m]: about the size of the objects to keep.
   double radius_small = 0.2;
   /// Radius of the large-scale normals [m]: about the size of the surfaces to remove; the DoN
@@ -47,6 +50,11 @@ struct DonOptions {
   double line_linearity = 0.9;
   /// ... and whose principal axis is within this angle of vertical [deg].
   double line_max_tilt_deg = 15.0;
+  /// Also keep points whose radius_small neighbourhood is a vertical line this straight [0-1];
+  /// 1 = off (the default: see the README's detection figures for 0.95). A thin post under a
+  /// sign board: the board makes its large neighbourhood a plane whose normal is horizontal like
+  /// the line's arbitrary one, so |DoN| stays near 0.
+  double small_line_linearity = 1.0;
 
   void Visit(FieldVisitor& v) {
     v.Field("radius_small", radius_small,
@@ -72,6 +80,9 @@ struct DonOptions {
             "((l1-l2)/l1) [0-1]; 1 = off", kUnit);
     v.Field("line_max_tilt_deg", line_max_tilt_deg,
             "... and whose line is within this angle of vertical [deg]", Bounds{0.0, 90.0});
+    v.Field("small_line_linearity", small_line_linearity,
+            "also keep points whose radius_small neighbourhood is a vertical line this straight "
+            "(a post under a sign board) [0-1]; 1 = off", kUnit);
   }
   std::vector<std::string> Check() {
     auto problems = CheckFields(*this);
