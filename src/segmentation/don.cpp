@@ -57,11 +57,12 @@ DonResult ComputeDon(const std::vector<Eigen::Vector3f>& points, const DonOption
     result.magnitude[k] = DonMagnitude(n_small[k], n_large[k], consistent);
   }
   const float min_axis_z = static_cast<float>(std::cos(options.line_max_tilt_deg * M_PI / 180.0));
+  const auto is_vertical_line = [&](const NormalsAndShape& shape, double min_linearity, std::size_t i) {
+    return shape.linearity[i] >= min_linearity && shape.axis_vertical[i] >= min_axis_z;
+  };
   const auto on_vertical_line = [&](std::size_t i) {
-    return (lines && shape_large.linearity[i] >= options.line_linearity &&
-            shape_large.axis_vertical[i] >= min_axis_z) ||
-           (small_lines && shape_small.linearity[i] >= options.small_line_linearity &&
-            shape_small.axis_vertical[i] >= min_axis_z);
+    return (lines && is_vertical_line(shape_large, options.line_linearity, i)) ||
+           (small_lines && is_vertical_line(shape_small, options.small_line_linearity, i));
   };
   for (std::size_t i = 0; i < points.size(); ++i) {
     if (result.magnitude[i] > options.threshold) {

@@ -79,6 +79,20 @@ void AddPoleSeenFromOneSide(std::vector<Eigen::Vector3f>& out, double cx, double
   }
 }
 
+/// Share of points[begin, end) with z in [z0, z1] that `don` kept.
+double KeptShare(const std::vector<Eigen::Vector3f>& points, const DonResult& don,
+                 std::size_t begin, std::size_t end, float z0, float z1 = 1e9f) {
+  std::vector<bool> kept(points.size(), false);
+  for (auto i : don.kept) kept[i] = true;
+  std::size_t all = 0, in = 0;
+  for (std::size_t i = begin; i < end; ++i) {
+    if (points[i].z() < z0 || points[i].z() > z1) continue;
+    ++all;
+    in += kept[i];
+  }
+  return static_cast<double>(in) / static_cast<double>(std::max<std::size_t>(all, 1));
+}
+
 // A thin pole seen from one side has the same normal at both radii above the ground (|DoN| near
 // 0), so |DoN| alone drops its upper part; the vertical-line rule keeps it, and keeps neither a
 // horizontal wire nor the ground.
@@ -90,15 +104,7 @@ TEST(Don, KeepsFreeStandingThinPoleByItsVerticalLine) {
   const std::size_t pole_end = points.size();
   for (double y = -6; y <= 6; y += 0.04) points.emplace_back(3.0f, static_cast<float>(y), 6.0f);
   auto kept_share = [&](const DonResult& don, std::size_t begin, std::size_t end, float min_z) {
-    std::vector<bool> kept(points.size(), false);
-    for (auto i : don.kept) kept[i] = true;
-    std::size_t all = 0, in = 0;
-    for (std::size_t i = begin; i < end; ++i) {
-      if (points[i].z() < min_z) continue;
-      ++all;
-      in += kept[i];
-    }
-    return static_cast<double>(in) / static_cast<double>(std::max<std::size_t>(all, 1));
+    return KeptShare(points, don, begin, end, min_z);
   };
   DonOptions by_don_only;
   by_don_only.line_linearity = 1.0;
@@ -133,15 +139,7 @@ TEST(Don, KeepsAThinPostUnderASignBoardByItsSmallVerticalLine) {
     for (double z = 2.0; z <= 2.8; z += 0.03) points.emplace_back(0.05f, static_cast<float>(y), static_cast<float>(z));
   }
   auto kept_share = [&](const DonResult& don, std::size_t begin, std::size_t end, float z0, float z1) {
-    std::vector<bool> kept(points.size(), false);
-    for (auto i : don.kept) kept[i] = true;
-    std::size_t all = 0, in = 0;
-    for (std::size_t i = begin; i < end; ++i) {
-      if (points[i].z() < z0 || points[i].z() > z1) continue;
-      ++all;
-      in += kept[i];
-    }
-    return static_cast<double>(in) / static_cast<double>(std::max<std::size_t>(all, 1));
+    return KeptShare(points, don, begin, end, z0, z1);
   };
   const DonResult before = ComputeDon(points, {});  // off by default
   DonOptions on;
