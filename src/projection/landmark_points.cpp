@@ -90,6 +90,56 @@ const ExtraChannel* FindChannel(const PointCloud& cloud, const std::string& name
   return nullptr;
 }
 
+// The foot trim: the stem is sampled in the kStemSample metres above the foot band; with fewer
+// than kMinStemPoints points there the cluster is left as it is. Its radius is the kStemQuantile
+// quantile of the sample's distances to their median xy, plus kStemMargin (range noise).
+constexpr double kStemSample = 1.0;  // [m]
+constexpr std::size_t kMinStemPoints = 8;
+constexpr double kStemQuantile = 0.95;
+constexpr double kStemMargin = 0.05;  // [m]
+
+double QuantileInPlace(std::vector<double>& v, double q) {
+  const auto n = static_cast<std::ptrdiff_t>(q * static_cast<double>(v.size() - 1));
+  std::nth_element(v.begin(), v.begin() + n, v.end());
+  return v[static_cast<std::size_t>(n)];
+}
+
+// Grass, weeds and litter at a landmark's foot are not planar, so DoN keeps them, and they touch
+// the stem, so they join its cluster; their hull widens the whole lower mask. In the foot band
+// only points within the stem's radius of its axis (both measured just above the band: the
+// base's xy is the cluster's centroid, which a crown or a sign board may pull off the stem) stay.
+void TrimFoot(LandmarkCloud& cloud, double base_z, double band) {
+  const double foot_top = base_z + band;
+  std::vector<double> xs, ys;
+  for (const auto& p : cloud.points) {
+    if (p.z() >= foot_top && p.z() < foot_top + kStemSample) {
+      xs.push_back(p.x());
+      ys.push_back(p.y());
+    }
+  }
+  if (xs.size() < kMinStemPoints) return;
+  std::vector<double> sorted_x = xs, sorted_y = ys;
+  const Eigen::Vector2d axis(QuantileInPlace(sorted_x, 0.5), QuantileInPlace(sorted_y, 0.5));
+  std::vector<double> radii(xs.size());
+  for (std::size_t i = 0; i < xs.size(); ++i) {
+    radii[i] = (Eigen::Vector2d(xs[i], ys[i]) - axis).norm();
+  }
+  const double radius = QuantileInPlace(radii, kStemQuantile) + kStemMargin;
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < cloud.points.size(); ++i) {
+    const Eigen::Vector3f& p = cloud.points[i];
+    const bool in_foot = p.z() < foot_top;
+    if (in_foot && (Eigen::Vector2d(p.x(), p.y()) - axis).norm() > radius) continue;
+    cloud.points[kept] = p;
+    cloud.footprint[kept] = cloud.footprint[i];
+    cloud.normal[kept] = cloud.normal[i];
+    ++kept;
+  }
+  cloud.points.resize(kept);
+  cloud.footprint.resize(kept);
+  cloud.normal.resize(kept);
+}
+
 // Landmark clouds by the `cluster` channel of detect's clusters cloud.
 std::vector<LandmarkCloud> FromClusters(const std::vector<Landmark>& landmarks,
                                         const PointCloud& clusters, const Eigen::Vector3d& shift,
@@ -111,6 +161,7 @@ std::vector<LandmarkCloud> FromClusters(const std::vector<Landmark>& landmarks,
     SurfaceEstimate surface = EstimateSurfaces(clouds[k].points, options);
     clouds[k].footprint = std::move(surface.footprint);
     clouds[k].normal = std::move(surface.normal);
+    if (options.foot_band_m > 0.0) TrimFoot(clouds[k], landmarks[k].base.z(), options.foot_band_m);
     FinishBounds(clouds[k]);
   }
   return clouds;

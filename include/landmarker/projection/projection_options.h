@@ -122,6 +122,11 @@ struct ProjectionOptions {
   std::string landmark_points = "auto";
   /// Cylinder rule: margin added to the radius and to both ends [m].
   double cylinder_margin_m = 0.2;
+  /// Clusters: in the foot band (this high above the landmark's base) only cluster points within
+  /// the stem's radius of its axis (both measured on the cluster just above the band) belong to
+  /// the landmark: grass, weeds and litter at the foot join detect's cluster and widen the mask.
+  /// 0 = keep them [m].
+  double foot_band_m = 0.4;
   /// Landmark points from clusters or the cylinder grow into the map points connected to them
   /// (detect's clusters miss thin low branches and the lower edge of crowns; the cylinder of a
   /// tree holds only its trunk): map points at most grow_step_m apart, at most grow_reach_m of
@@ -227,6 +232,10 @@ struct ProjectionOptions {
             {"auto", "clusters", "labels", "cylinder"});
     v.Field("cylinder_margin_m", cylinder_margin_m,
             "cylinder rule: margin added to the radius and both ends [m]", Bounds{0.0, 10.0});
+    v.Field("foot_band_m", foot_band_m,
+            "clusters: in this band above the base keep only points within the stem's radius "
+            "(weeds and grass at the foot are not the landmark); 0 = off [m]",
+            Bounds{0.0, 2.0});
     v.Field("grow_reach_m", grow_reach_m,
             "landmark points from clusters or the cylinder grow into connected map points up to "
             "this far (branches, crown edges detect missed); 0 = off [m]",
