@@ -161,7 +161,7 @@ don:
   # ... and whose line is within this angle of vertical [deg]
   line_max_tilt_deg: 15.0
   # also keep points whose radius_small neighbourhood is a vertical line this straight (a post under a sign board) [0-1]; 1 = off
-  small_line_linearity: 1.0
+  small_line_linearity: 0.95
 
 # Euclidean clustering of the DoN points. tolerance is the trade-off of the method: large
 # enough to keep a sparse pole (far from the sensor: vertical ring spacing) in one piece,

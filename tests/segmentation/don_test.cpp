@@ -141,7 +141,9 @@ TEST(Don, KeepsAThinPostUnderASignBoardByItsSmallVerticalLine) {
   auto kept_share = [&](const DonResult& don, std::size_t begin, std::size_t end, float z0, float z1) {
     return KeptShare(points, don, begin, end, z0, z1);
   };
-  const DonResult before = ComputeDon(points, {});  // off by default
+  DonOptions off;
+  off.small_line_linearity = 1.0;
+  const DonResult before = ComputeDon(points, off);
   DonOptions on;
   on.small_line_linearity = 0.95;
   const DonResult with_small_lines = ComputeDon(points, on);

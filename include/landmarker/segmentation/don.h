@@ -51,10 +51,9 @@ struct DonOptions {
   /// ... and whose principal axis is within this angle of vertical [deg].
   double line_max_tilt_deg = 15.0;
   /// Also keep points whose radius_small neighbourhood is a vertical line this straight [0-1];
-  /// 1 = off (the default: see the README's detection figures for 0.95). A thin post under a
-  /// sign board: the board makes its large neighbourhood a plane whose normal is horizontal like
-  /// the line's arbitrary one, so |DoN| stays near 0.
-  double small_line_linearity = 1.0;
+  /// 1 = off. A thin post under a sign board: the board makes its large neighbourhood a plane
+  /// whose normal is horizontal like the line's arbitrary one, so |DoN| stays near 0.
+  double small_line_linearity = 0.95;
 
   void Visit(FieldVisitor& v) {
     v.Field("radius_small", radius_small,
