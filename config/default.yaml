@@ -398,7 +398,9 @@ sim:
 # branches and trunk, lower thin_part_min_elongation; thin_part_radius_m 0 turns it off.
 # Points from clusters or the cylinder grow into connected, non-planar map points above
 # grow_min_height_m (clusters miss branches); if masks spread into fences or bushes that
-# touch a landmark, lower grow_reach_m (0 turns growth off).
+# touch a landmark, lower grow_reach_m (0 turns growth off). Weeds at a landmark's foot
+# that joined its cluster are cut off within foot_band_m of the base; if a mask's foot is
+# still too wide, raise it (0 turns the trim off).
 # min_area_px and min_visible_fraction drop tiny or mostly hidden instances.
 projection:
   # ignore map points and landmarks further away [m]

@@ -8,7 +8,8 @@
 //      at least half of the landmarks find points with their id near them), those points;
 //   3. cylinder: otherwise the map points inside the landmark's vertical cylinder
 //      (base, height, diameter, enlarged by cylinder_margin_m).
-// A landmark that gets no points from rule 1 or 2 falls back to rule 3.
+// A landmark that gets no points from rule 1 or 2 falls back to rule 3. Cluster points in the
+// foot band (foot_band_m above the base) outside the stem's radius are dropped (weeds, grass).
 
 #include "landmarker/core/point_cloud.h"
 #include "landmarker/io/landmarks_json.h"

@@ -23,7 +23,9 @@ struct ProjectionOptions {
       "branches and trunk, lower thin_part_min_elongation; thin_part_radius_m 0 turns it off.\n"
       "Points from clusters or the cylinder grow into connected, non-planar map points above\n"
       "grow_min_height_m (clusters miss branches); if masks spread into fences or bushes that\n"
-      "touch a landmark, lower grow_reach_m (0 turns growth off).\n"
+      "touch a landmark, lower grow_reach_m (0 turns growth off). Weeds at a landmark's foot\n"
+      "that joined its cluster are cut off within foot_band_m of the base; if a mask's foot is\n"
+      "still too wide, raise it (0 turns the trim off).\n"
       "min_area_px and min_visible_fraction drop tiny or mostly hidden instances.";
   /// Map points and landmarks further than this from the camera are ignored [m].
   double max_range_m = 80.0;
