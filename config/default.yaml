@@ -467,6 +467,8 @@ projection:
   cylinder_margin_m: 0.2
   # clusters: in this band above the base keep only points within the stem's radius (weeds and grass at the foot are not the landmark); 0 = off [m]
   foot_band_m: 0.4
+  # clusters: add the map points inside the stem's cylinder above the foot band (DoN keeps only part of a pole)
+  stem_fill: true
   # landmark points from clusters or the cylinder grow into connected map points up to this far (branches, crown edges detect missed); 0 = off [m]
   grow_reach_m: 3.0
   # growth: largest gap between connected map points [m]

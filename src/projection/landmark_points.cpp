@@ -9,7 +9,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
+#include <optional>
+#include <set>
+#include <tuple>
 
 namespace landmarker {
 namespace {
@@ -104,12 +108,15 @@ double QuantileInPlace(std::vector<double>& v, double q) {
   return v[static_cast<std::size_t>(n)];
 }
 
-// Grass, weeds and litter at a landmark's foot are not planar, so DoN keeps them, and they touch
-// the stem, so they join its cluster; their hull widens the whole lower mask. In the foot band
-// only points within the stem's radius of its axis (both measured just above the band: the
-// base's xy is the cluster's centroid, which a crown or a sign board may pull off the stem) stay.
-void TrimFoot(LandmarkCloud& cloud, double base_z, double band) {
-  const double foot_top = base_z + band;
+struct Stem {
+  Eigen::Vector2d axis;
+  double radius;
+};
+
+// The landmark's stem on its cluster, sampled in the kStemSample metres above the foot band
+// (the base's xy is the cluster's centroid, which a crown or a sign board may pull off the stem);
+// none with fewer than kMinStemPoints points there.
+std::optional<Stem> MeasureStem(const LandmarkCloud& cloud, double foot_top) {
   std::vector<double> xs, ys;
   for (const auto& p : cloud.points) {
     if (p.z() >= foot_top && p.z() < foot_top + kStemSample) {
@@ -117,19 +124,25 @@ void TrimFoot(LandmarkCloud& cloud, double base_z, double band) {
       ys.push_back(p.y());
     }
   }
-  if (xs.size() < kMinStemPoints) return;
+  if (xs.size() < kMinStemPoints) return std::nullopt;
   std::vector<double> sorted_x = xs, sorted_y = ys;
   const Eigen::Vector2d axis(QuantileInPlace(sorted_x, 0.5), QuantileInPlace(sorted_y, 0.5));
   std::vector<double> radii(xs.size());
   for (std::size_t i = 0; i < xs.size(); ++i) {
     radii[i] = (Eigen::Vector2d(xs[i], ys[i]) - axis).norm();
   }
-  const double radius = QuantileInPlace(radii, kStemQuantile) + kStemMargin;
+  return Stem{axis, QuantileInPlace(radii, kStemQuantile) + kStemMargin};
+}
+
+// Grass, weeds and litter at a landmark's foot are not planar, so DoN keeps them, and they touch
+// the stem, so they join its cluster; their hull widens the whole lower mask. In the foot band
+// only points within the stem's radius of its axis stay.
+void TrimFoot(LandmarkCloud& cloud, const Stem& stem, double foot_top) {
   std::size_t kept = 0;
   for (std::size_t i = 0; i < cloud.points.size(); ++i) {
     const Eigen::Vector3f& p = cloud.points[i];
     const bool in_foot = p.z() < foot_top;
-    if (in_foot && (Eigen::Vector2d(p.x(), p.y()) - axis).norm() > radius) continue;
+    if (in_foot && (Eigen::Vector2d(p.x(), p.y()) - stem.axis).norm() > stem.radius) continue;
     cloud.points[kept] = p;
     cloud.footprint[kept] = cloud.footprint[i];
     cloud.normal[kept] = cloud.normal[i];
@@ -140,10 +153,41 @@ void TrimFoot(LandmarkCloud& cloud, double base_z, double band) {
   cloud.normal.resize(kept);
 }
 
+// DoN drops parts of a stem (a pole seen from one side is much the same line at both radii, so
+// only some of its points pass), which leaves holes in its mask below where growth starts. The
+// map points inside the stem's cylinder from `z_lo` (the top of the foot band: weeds touching the
+// stem reach into its cylinder) to the cloud's top are added.
+void FillStem(LandmarkCloud& cloud, const Stem& stem, const MapIndex& index, double z_lo) {
+  float top = -std::numeric_limits<float>::infinity();
+  std::set<std::tuple<float, float, float>> have;
+  for (const auto& p : cloud.points) {
+    top = std::max(top, p.z());
+    have.emplace(p.x(), p.y(), p.z());
+  }
+  const double r2 = stem.radius * stem.radius;
+  const Eigen::Vector3f lo(static_cast<float>(stem.axis.x() - stem.radius),
+                           static_cast<float>(stem.axis.y() - stem.radius), static_cast<float>(z_lo));
+  const Eigen::Vector3f hi(static_cast<float>(stem.axis.x() + stem.radius),
+                           static_cast<float>(stem.axis.y() + stem.radius), top);
+  for (const MapCell& cell : index.cells) {
+    if (!BoxesOverlap(cell.lo, cell.hi, lo, hi)) continue;
+    for (std::uint32_t i = cell.begin; i < cell.end; ++i) {
+      const Eigen::Vector3f& p = index.points[i];
+      if (p.z() < lo.z() || p.z() > hi.z()) continue;
+      const double dx = p.x() - stem.axis.x(), dy = p.y() - stem.axis.y();
+      if (dx * dx + dy * dy > r2 || have.count({p.x(), p.y(), p.z()})) continue;
+      cloud.points.push_back(p);
+      cloud.footprint.push_back(index.footprint[i]);
+      cloud.normal.push_back(index.normal[i]);
+    }
+  }
+}
+
 // Landmark clouds by the `cluster` channel of detect's clusters cloud.
 std::vector<LandmarkCloud> FromClusters(const std::vector<Landmark>& landmarks,
                                         const PointCloud& clusters, const Eigen::Vector3d& shift,
-                                        const ProjectionOptions& options) {
+                                        const ProjectionOptions& options,
+                                        std::vector<std::optional<Stem>>* stems) {
   const ExtraChannel* channel = FindChannel(clusters, "cluster");
   if (!channel) throw InputError("clusters cloud", "has no 'cluster' channel");
   std::map<int, std::vector<std::size_t>> members;
@@ -153,6 +197,7 @@ std::vector<LandmarkCloud> FromClusters(const std::vector<Landmark>& landmarks,
   }
   const Eigen::Vector3f shift_f = shift.cast<float>();
   std::vector<LandmarkCloud> clouds(landmarks.size());
+  stems->assign(landmarks.size(), std::nullopt);
   for (std::size_t k = 0; k < landmarks.size(); ++k) {
     clouds[k].source = "clusters";
     const auto it = members.find(landmarks[k].cluster_id);
@@ -161,7 +206,11 @@ std::vector<LandmarkCloud> FromClusters(const std::vector<Landmark>& landmarks,
     SurfaceEstimate surface = EstimateSurfaces(clouds[k].points, options);
     clouds[k].footprint = std::move(surface.footprint);
     clouds[k].normal = std::move(surface.normal);
-    if (options.foot_band_m > 0.0) TrimFoot(clouds[k], landmarks[k].base.z(), options.foot_band_m);
+    const double base_z = landmarks[k].base.z();
+    const double foot_top = base_z + options.foot_band_m;
+    const std::optional<Stem> stem = MeasureStem(clouds[k], foot_top);
+    if (stem && options.foot_band_m > 0.0) TrimFoot(clouds[k], *stem, foot_top);
+    (*stems)[k] = stem;
     FinishBounds(clouds[k]);
   }
   return clouds;
@@ -218,8 +267,9 @@ LandmarkScene BuildLandmarkScene(const LandmarkSet& set, const PointCloud& map,
   }
 
   std::vector<LandmarkCloud> clouds;
+  std::vector<std::optional<Stem>> stems;  // of cluster landmarks
   if (clusters && (rule == "auto" || rule == "clusters")) {
-    clouds = FromClusters(scene.landmarks, *clusters, clusters->origin - map.origin, options);
+    clouds = FromClusters(scene.landmarks, *clusters, clusters->origin - map.origin, options, &stems);
     scene.source = "clusters";
   } else if (map.has_label() && (rule == "auto" || rule == "labels")) {
     // Labels near the landmark: the landmark's cylinder grown by 2 m (the labelled object may be
@@ -248,6 +298,12 @@ LandmarkScene BuildLandmarkScene(const LandmarkSet& set, const PointCloud& map,
   growth.step_m = options.grow_step_m;
   growth.min_height_m = options.grow_min_height_m;
   GrowLandmarkClouds(clouds, scene.landmarks, index, growth);
+  // After growth: the stem's extra points must not let a pole grow into a tree beside it.
+  for (std::size_t k = 0; options.stem_fill && k < stems.size(); ++k) {
+    if (!stems[k] || clouds[k].source != "clusters") continue;
+    FillStem(clouds[k], *stems[k], index, scene.landmarks[k].base.z() + options.foot_band_m);
+    FinishBounds(clouds[k]);
+  }
   ThinPartOptions thin;
   thin.radius_m = options.mask_method == "hull" ? options.thin_part_radius_m : 0.0;  // hulls only
   thin.max_spread_m = options.thin_part_max_spread_m;

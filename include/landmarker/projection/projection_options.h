@@ -129,6 +129,9 @@ struct ProjectionOptions {
   /// the landmark: grass, weeds and litter at the foot join detect's cluster and widen the mask.
   /// 0 = keep them [m].
   double foot_band_m = 0.4;
+  /// Clusters: add the map points inside the stem's cylinder (the same radius and axis) above
+  /// the foot band: DoN keeps only part of a pole's points, which leaves holes in its mask.
+  bool stem_fill = true;
   /// Landmark points from clusters or the cylinder grow into the map points connected to them
   /// (detect's clusters miss thin low branches and the lower edge of crowns; the cylinder of a
   /// tree holds only its trunk): map points at most grow_step_m apart, at most grow_reach_m of
@@ -238,6 +241,9 @@ struct ProjectionOptions {
             "clusters: in this band above the base keep only points within the stem's radius "
             "(weeds and grass at the foot are not the landmark); 0 = off [m]",
             Bounds{0.0, 2.0});
+    v.Field("stem_fill", stem_fill,
+            "clusters: add the map points inside the stem's cylinder above the foot band (DoN "
+            "keeps only part of a pole)");
     v.Field("grow_reach_m", grow_reach_m,
             "landmark points from clusters or the cylinder grow into connected map points up to "
             "this far (branches, crown edges detect missed); 0 = off [m]",

@@ -1,7 +1,9 @@
-// Known answers of the foot trim (projection.foot_band_m) through BuildLandmarkScene: weeds at a
-// sign post's foot that joined its detect cluster are left out of the landmark's points, the
-// post's own points (foot included) and its board stay, and the stem is found from the cluster
-// even when the landmark's base xy (detect's centroid) lies off it.
+// Known answers of the stem rules of cluster landmarks through BuildLandmarkScene. Foot trim
+// (projection.foot_band_m): weeds at a sign post's foot that joined its detect cluster are left
+// out of the landmark's points, the post's own points (foot included) and its board stay, and
+// the stem is found from the cluster even when the landmark's base xy (detect's centroid) lies
+// off it. Stem fill (projection.stem_fill): the post's map points that DoN left out of the
+// cluster come back, the weeds and the ground do not.
 #include "landmarker/projection/landmark_points.h"
 #include "mini_world.h"
 
@@ -72,12 +74,19 @@ std::map<int, int> CountByInstance(const Scene& s, const ProjectionOptions& o) {
   return count;
 }
 
-ProjectionOptions NoGrowth(double foot_band) {
+ProjectionOptions NoGrowth(double foot_band, bool stem_fill = false) {
   ProjectionOptions o;
   o.landmark_points = "clusters";
   o.grow_reach_m = 0.0;  // only the cluster's own points
   o.foot_band_m = foot_band;
+  o.stem_fill = stem_fill;
   return o;
+}
+
+std::map<int, int> CountClusterByInstance(const Scene& s) {
+  std::map<int, int> count;
+  for (const auto& p : s.clusters.points) ++count[s.instance_of.at({p.x(), p.y(), p.z()})];
+  return count;
 }
 
 TEST(FootTrim, WeedsAtThePostsFootLeaveItsPointsAndThePostStays) {
@@ -110,6 +119,31 @@ TEST(FootTrim, AClusterWithoutAStemAboveTheBandIsLeftAsItIs) {
   std::map<int, int> in_cluster;
   for (const auto& p : s.clusters.points) ++in_cluster[s.instance_of.at({p.x(), p.y(), p.z()})];
   EXPECT_EQ(CountByInstance(s, NoGrowth(0.4)), in_cluster);
+}
+
+TEST(StemFill, ThePostsPointsThatDonLeftOutComeBackTheWeedsAndTheGroundDoNot) {
+  Scene s = MakeSignPostInWeeds();
+  // DoN kept the post only below 0.9 m and at its board: its shaft between is missing.
+  PointCloud holed;
+  ExtraChannel cluster{"cluster", {}};
+  int post_in_map = 0;
+  for (const auto& p : s.map.points) post_in_map += s.instance_of.at({p.x(), p.y(), p.z()}) == kPost;
+  for (const auto& p : s.clusters.points) {
+    if (p.z() > 0.9 && p.z() < 2.2) continue;
+    holed.points.push_back(p);
+    cluster.values.push_back(static_cast<float>(kClusterId));
+  }
+  holed.extra = {cluster};
+  s.clusters = holed;
+  const std::map<int, int> in_cluster = CountClusterByInstance(s);
+  ASSERT_LT(in_cluster.at(kPost), post_in_map - 50);
+
+  EXPECT_EQ(CountByInstance(s, NoGrowth(0.4, false)).at(kPost), in_cluster.at(kPost));
+  const std::map<int, int> filled = CountByInstance(s, NoGrowth(0.4, true));
+  // Every post point is back: the shaft from the stem's cylinder, foot and board from the cluster.
+  EXPECT_EQ(filled.at(kPost), post_in_map);
+  EXPECT_EQ(filled.count(kWeeds), 0u);
+  EXPECT_EQ(filled.count(0), 0u);  // no ground
 }
 
 }  // namespace
