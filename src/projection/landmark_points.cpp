@@ -94,9 +94,10 @@ const ExtraChannel* FindChannel(const PointCloud& cloud, const std::string& name
   return nullptr;
 }
 
-// The foot trim: the stem is sampled in the kStemSample metres above the foot band; with fewer
-// than kMinStemPoints points there the cluster is left as it is. Its radius is the kStemQuantile
-// quantile of the sample's distances to their median xy, plus kStemMargin (range noise).
+// The stem of a cluster landmark (foot trim and stem fill): sampled in the kStemSample metres
+// above the foot band; with fewer than kMinStemPoints points there it is not measured and the
+// cluster is left as it is. Its radius is the kStemQuantile quantile of the sample's distances
+// to their median xy, plus kStemMargin (range noise).
 constexpr double kStemSample = 1.0;  // [m]
 constexpr std::size_t kMinStemPoints = 8;
 constexpr double kStemQuantile = 0.95;
@@ -164,18 +165,13 @@ void FillStem(LandmarkCloud& cloud, const Stem& stem, const MapIndex& index, dou
     top = std::max(top, p.z());
     have.emplace(p.x(), p.y(), p.z());
   }
-  const double r2 = stem.radius * stem.radius;
-  const Eigen::Vector3f lo(static_cast<float>(stem.axis.x() - stem.radius),
-                           static_cast<float>(stem.axis.y() - stem.radius), static_cast<float>(z_lo));
-  const Eigen::Vector3f hi(static_cast<float>(stem.axis.x() + stem.radius),
-                           static_cast<float>(stem.axis.y() + stem.radius), top);
+  const Cylinder c{stem.axis, stem.radius * stem.radius, z_lo, top};
+  const Eigen::Vector3f lo = c.lo(), hi = c.hi();
   for (const MapCell& cell : index.cells) {
     if (!BoxesOverlap(cell.lo, cell.hi, lo, hi)) continue;
     for (std::uint32_t i = cell.begin; i < cell.end; ++i) {
       const Eigen::Vector3f& p = index.points[i];
-      if (p.z() < lo.z() || p.z() > hi.z()) continue;
-      const double dx = p.x() - stem.axis.x(), dy = p.y() - stem.axis.y();
-      if (dx * dx + dy * dy > r2 || have.count({p.x(), p.y(), p.z()})) continue;
+      if (!c.Contains(p) || have.count({p.x(), p.y(), p.z()})) continue;
       cloud.points.push_back(p);
       cloud.footprint.push_back(index.footprint[i]);
       cloud.normal.push_back(index.normal[i]);

@@ -65,13 +65,18 @@ Scene MakeSignPostInWeeds() {
   return s;
 }
 
+// How many of `points` belong to each instance.
+std::map<int, int> CountInstances(const Scene& s, const std::vector<Eigen::Vector3f>& points) {
+  std::map<int, int> count;
+  for (const auto& p : points) ++count[s.instance_of.at({p.x(), p.y(), p.z()})];
+  return count;
+}
+
 // How many of the landmark's points belong to each instance.
 std::map<int, int> CountByInstance(const Scene& s, const ProjectionOptions& o) {
   const MapIndex index = BuildMapIndex(s.map, o);
   const LandmarkScene scene = BuildLandmarkScene(s.landmarks, s.map, index, &s.clusters, o);
-  std::map<int, int> count;
-  for (const auto& p : scene.clouds.at(0).points) ++count[s.instance_of.at({p.x(), p.y(), p.z()})];
-  return count;
+  return CountInstances(s, scene.clouds.at(0).points);
 }
 
 ProjectionOptions NoGrowth(double foot_band, bool stem_fill = false) {
@@ -83,16 +88,9 @@ ProjectionOptions NoGrowth(double foot_band, bool stem_fill = false) {
   return o;
 }
 
-std::map<int, int> CountClusterByInstance(const Scene& s) {
-  std::map<int, int> count;
-  for (const auto& p : s.clusters.points) ++count[s.instance_of.at({p.x(), p.y(), p.z()})];
-  return count;
-}
-
 TEST(FootTrim, WeedsAtThePostsFootLeaveItsPointsAndThePostStays) {
   const Scene s = MakeSignPostInWeeds();
-  std::map<int, int> in_cluster;
-  for (const auto& p : s.clusters.points) ++in_cluster[s.instance_of.at({p.x(), p.y(), p.z()})];
+  std::map<int, int> in_cluster = CountInstances(s, s.clusters.points);
   ASSERT_GT(in_cluster[kWeeds], 50);
   ASSERT_GT(in_cluster[kPost], 100);
 
@@ -116,8 +114,7 @@ TEST(FootTrim, AClusterWithoutAStemAboveTheBandIsLeftAsItIs) {
   }
   low.extra = {cluster};
   s.clusters = low;
-  std::map<int, int> in_cluster;
-  for (const auto& p : s.clusters.points) ++in_cluster[s.instance_of.at({p.x(), p.y(), p.z()})];
+  std::map<int, int> in_cluster = CountInstances(s, s.clusters.points);
   EXPECT_EQ(CountByInstance(s, NoGrowth(0.4)), in_cluster);
 }
 
@@ -135,7 +132,7 @@ TEST(StemFill, ThePostsPointsThatDonLeftOutComeBackTheWeedsAndTheGroundDoNot) {
   }
   holed.extra = {cluster};
   s.clusters = holed;
-  const std::map<int, int> in_cluster = CountClusterByInstance(s);
+  const std::map<int, int> in_cluster = CountInstances(s, s.clusters.points);
   ASSERT_LT(in_cluster.at(kPost), post_in_map - 50);
 
   EXPECT_EQ(CountByInstance(s, NoGrowth(0.4, false)).at(kPost), in_cluster.at(kPost));
