@@ -1,7 +1,6 @@
 #include "landmarker/projection/depth_buffer.h"
 
 #include <omp.h>
-#include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 
@@ -44,28 +43,51 @@ void DrawCell(const MapIndex& map, const MapCell& cell, const CameraView& view,
   }
 }
 
-// One direction of FillDepthHoles: `before`/`after` are the minima over the `radius` pixels
-// before/after each pixel along the axis (each window includes the pixel itself, which does not
-// change the test: a minimum that includes d cannot be below d - tolerance because of d).
-void FillAlong(cv::Mat& depth, int radius, bool vertical, const ProjectionOptions& o) {
-  const cv::Size size = vertical ? cv::Size(1, radius + 1) : cv::Size(radius + 1, 1);
-  const cv::Mat kernel = cv::Mat::ones(size, CV_8U);
-  const cv::Point last = vertical ? cv::Point(0, radius) : cv::Point(radius, 0);
-  cv::Mat before, after;
-  cv::erode(depth, before, kernel, last, 1, cv::BORDER_CONSTANT, cv::Scalar(kNoDepth));
-  cv::erode(depth, after, kernel, cv::Point(0, 0), 1, cv::BORDER_CONSTANT, cv::Scalar(kNoDepth));
-  for (int y = 0; y < depth.rows; ++y) {
-    float* d = depth.ptr<float>(y);
-    const float* b = before.ptr<float>(y);
-    const float* a = after.ptr<float>(y);
-    for (int x = 0; x < depth.cols; ++x) {
-      const float enclosing = std::max(a[x], b[x]);
-      if (enclosing == kNoDepth) continue;
-      // A gap between scan lines lies within one surface, so the depths on both sides agree.
-      // Between two different surfaces (a sign board above, a car below) the pixel may well
-      // show what is behind them: filling it there cut the feet of far poles.
-      if (std::min(a[x], b[x]) < enclosing - DepthTolerance(enclosing, o)) continue;
-      if (d[x] == kNoDepth || enclosing < d[x] - DepthTolerance(d[x], o)) d[x] = enclosing;
+// The minima over the `radius` + 1 pixels ending (`before`) and starting (`after`) at each
+// pixel of row y, along the columns (`vertical`) or the row; kNoDepth past the image's edge.
+void WindowMinima(const std::vector<float>& src, int width, int height, int y, int radius,
+                  bool vertical, std::vector<float>& before, std::vector<float>& after) {
+  const float* row = src.data() + static_cast<std::size_t>(y) * width;
+  std::copy(row, row + width, before.begin());
+  std::copy(row, row + width, after.begin());
+  for (int k = 1; k <= radius; ++k) {
+    if (vertical) {
+      if (y - k >= 0) {
+        const float* r = row - static_cast<std::size_t>(k) * width;
+        for (int x = 0; x < width; ++x) before[x] = std::min(before[x], r[x]);
+      }
+      if (y + k < height) {
+        const float* r = row + static_cast<std::size_t>(k) * width;
+        for (int x = 0; x < width; ++x) after[x] = std::min(after[x], r[x]);
+      }
+    } else {
+      for (int x = k; x < width; ++x) before[x] = std::min(before[x], row[x - k]);
+      for (int x = 0; x + k < width; ++x) after[x] = std::min(after[x], row[x + k]);
+    }
+  }
+}
+
+// One direction of FillDepthHoles, from `src` into `dst` (a copy of it): `before`/`after`
+// include the pixel itself, which does not change the test (a minimum that includes d cannot
+// be below d - tolerance because of d). Rows are independent, so they run in parallel.
+void FillAlong(const std::vector<float>& src, std::vector<float>& dst, int width, int height,
+               int radius, bool vertical, const ProjectionOptions& o) {
+#pragma omp parallel
+  {
+    std::vector<float> before(static_cast<std::size_t>(width)), after(before.size());
+#pragma omp for schedule(static)
+    for (int y = 0; y < height; ++y) {
+      WindowMinima(src, width, height, y, radius, vertical, before, after);
+      float* d = dst.data() + static_cast<std::size_t>(y) * width;
+      for (int x = 0; x < width; ++x) {
+        const float enclosing = std::max(after[x], before[x]);
+        if (enclosing == kNoDepth) continue;
+        // A gap between scan lines lies within one surface, so the depths on both sides agree.
+        // Between two different surfaces (a sign board above, a car below) the pixel may well
+        // show what is behind them: filling it there cut the feet of far poles.
+        if (std::min(after[x], before[x]) < enclosing - DepthTolerance(enclosing, o)) continue;
+        if (d[x] == kNoDepth || enclosing < d[x] - DepthTolerance(d[x], o)) d[x] = enclosing;
+      }
     }
   }
 }
@@ -74,9 +96,10 @@ void FillAlong(cv::Mat& depth, int radius, bool vertical, const ProjectionOption
 
 void FillDepthHoles(DepthBuffer& buffer, int radius, const ProjectionOptions& options) {
   if (radius <= 0 || buffer.depth.empty()) return;
-  cv::Mat depth(buffer.height, buffer.width, CV_32F, buffer.depth.data());
-  FillAlong(depth, radius, /*vertical=*/true, options);
-  FillAlong(depth, radius, /*vertical=*/false, options);
+  std::vector<float> src = buffer.depth;
+  FillAlong(src, buffer.depth, buffer.width, buffer.height, radius, /*vertical=*/true, options);
+  src = buffer.depth;
+  FillAlong(src, buffer.depth, buffer.width, buffer.height, radius, /*vertical=*/false, options);
 }
 
 DepthBuffer RenderDepth(const MapIndex& map, const CameraView& view,
@@ -123,15 +146,17 @@ DepthBuffer RenderDepth(const MapIndex& map, const CameraView& view,
     for (std::size_t k = 0; k < visible.size(); ++k) {
       DrawCell(map, map.cells[visible[k]], view, options, target, drawn);
     }
-  }
-  for (std::size_t t = 0; t < extra_depth.size(); ++t) {
-    const float* d = extra_depth[t].data();
+    // The merge, by pixel ranges (after the loop's barrier: every buffer is complete). A
+    // nested call may get fewer threads than asked for: their buffers stay empty.
     float* out = buffer.depth.data();
-    for (std::size_t i = 0; i < pixels; ++i) out[i] = std::min(out[i], d[i]);
-    if (keep_centres) {
-      const float* c = extra_centres[t].data();
-      float* oc = buffer.centres.data();
-      for (std::size_t i = 0; i < pixels; ++i) oc[i] = std::min(oc[i], c[i]);
+    float* out_centres = keep_centres ? buffer.centres.data() : nullptr;
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < pixels; ++i) {
+      for (std::size_t e = 0; e < extra_depth.size(); ++e) {
+        if (extra_depth[e].empty()) continue;
+        out[i] = std::min(out[i], extra_depth[e][i]);
+        if (out_centres) out_centres[i] = std::min(out_centres[i], extra_centres[e][i]);
+      }
     }
   }
   FillDepthHoles(buffer, options.hole_fill_px, options);

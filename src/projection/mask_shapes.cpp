@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 namespace landmarker {
@@ -235,12 +236,32 @@ std::vector<float> VerticalRowGaps(const std::vector<Eigen::Vector2f>& points,
                                    const std::vector<float>& quantiles) {
   std::vector<float> result(quantiles.size(), 0.0f);
   if (points.size() < 2) return result;
-  std::vector<std::pair<int, float>> by_column;  // (column, v)
+  // (column, v) of the points in order: columns by a counting sort (they span about the mask's
+  // width), each column's v sorted; a plain sort if the columns spread much wider than that.
+  int cmin = std::numeric_limits<int>::max(), cmax = std::numeric_limits<int>::min();
+  std::vector<std::pair<int, float>> by_column;
   by_column.reserve(points.size());
   for (const auto& p : points) {
     by_column.emplace_back(static_cast<int>(std::floor(p.x() + 0.5f)), p.y());
+    cmin = std::min(cmin, by_column.back().first);
+    cmax = std::max(cmax, by_column.back().first);
   }
-  std::sort(by_column.begin(), by_column.end());
+  const std::int64_t span = static_cast<std::int64_t>(cmax) - cmin + 1;
+  if (span > 4 * static_cast<std::int64_t>(points.size()) + 4096) {
+    std::sort(by_column.begin(), by_column.end());
+  } else {
+    std::vector<std::size_t> start(static_cast<std::size_t>(span) + 1, 0);
+    for (const auto& [c, v] : by_column) ++start[static_cast<std::size_t>(c - cmin) + 1];
+    for (std::size_t c = 1; c < start.size(); ++c) start[c] += start[c - 1];
+    std::vector<std::pair<int, float>> sorted(by_column.size());
+    std::vector<std::size_t> next(start.begin(), start.end() - 1);
+    for (const auto& cv : by_column) sorted[next[static_cast<std::size_t>(cv.first - cmin)]++] = cv;
+    for (std::size_t c = 0; c + 1 < start.size(); ++c) {
+      std::sort(sorted.begin() + static_cast<std::ptrdiff_t>(start[c]),
+                sorted.begin() + static_cast<std::ptrdiff_t>(start[c + 1]));
+    }
+    by_column.swap(sorted);
+  }
   std::vector<float> gaps;
   for (std::size_t i = 1; i < by_column.size(); ++i) {
     if (by_column[i].first != by_column[i - 1].first) continue;

@@ -87,6 +87,65 @@ TEST(DepthBuffer, ResultDoesNotDependOnThreadCount) {
   EXPECT_EQ(one.depth, many.depth);
 }
 
+TEST(DepthBuffer, ANestedCallWithFewerThreadsThanAskedForGivesTheSameBuffer) {
+  // Inside a parallel region the render gets one thread while omp_get_max_threads() may say
+  // more: the buffers of the threads that never ran must not be merged.
+  const PointCloud cloud = RandomCloud(50000, 5);
+  const ProjectionOptions o;
+  const MapIndex index = BuildMapIndex(cloud, o);
+  const CameraView view(test::KittiLikeCamera(), test::ForwardCamera({0, 0, 1.6}, -0.4), o, 13.0);
+  const DepthBuffer outside = RenderDepth(index, view, o);
+  std::vector<DepthBuffer> inside(2);
+#pragma omp parallel for num_threads(2)
+  for (int n = 0; n < 2; ++n) inside[static_cast<std::size_t>(n)] = RenderDepth(index, view, o);
+  for (const DepthBuffer& b : inside) EXPECT_EQ(b.depth, outside.depth);
+}
+
+// FillDepthHoles written out pixel by pixel, as its comment states the rule: vertical pass,
+// then horizontal, each reading the buffer as it was before the pass.
+void FillHolesByTheRule(DepthBuffer& b, int radius, const ProjectionOptions& o) {
+  for (bool vertical : {true, false}) {
+    const DepthBuffer src = b;
+    for (int y = 0; y < b.height; ++y) {
+      for (int x = 0; x < b.width; ++x) {
+        float before = kNoDepth, after = kNoDepth;
+        for (int k = 0; k <= radius; ++k) {
+          const int xb = vertical ? x : x - k, yb = vertical ? y - k : y;
+          const int xa = vertical ? x : x + k, ya = vertical ? y + k : y;
+          if (xb >= 0 && yb >= 0) before = std::min(before, src.at(xb, yb));
+          if (xa < b.width && ya < b.height) after = std::min(after, src.at(xa, ya));
+        }
+        const float enclosing = std::max(before, after), d = src.at(x, y);
+        if (enclosing == kNoDepth) continue;
+        if (std::min(before, after) < enclosing - DepthTolerance(enclosing, o)) continue;
+        if (d == kNoDepth || enclosing < d - DepthTolerance(d, o)) {
+          b.depth[static_cast<std::size_t>(y) * b.width + x] = enclosing;
+        }
+      }
+    }
+  }
+}
+
+TEST(DepthBuffer, HoleFillingFollowsItsRuleOnRandomBuffers) {
+  std::mt19937_64 rng(17);
+  std::uniform_int_distribution<int> level(0, 5);
+  const ProjectionOptions o;
+  for (int trial = 0; trial < 4; ++trial) {
+    DepthBuffer b;
+    b.width = 97 + trial;
+    b.height = 41;
+    // Empty pixels and a few surfaces at different depths, in short runs (gaps, edges).
+    for (int i = 0; i < b.width * b.height; ++i) {
+      const int l = level(rng);
+      b.depth.push_back(l == 0 ? kNoDepth : 5.0f * static_cast<float>(l));
+    }
+    DepthBuffer expected = b;
+    FillHolesByTheRule(expected, 3 + trial, o);
+    FillDepthHoles(b, 3 + trial, o);
+    EXPECT_EQ(b.depth, expected.depth) << "trial " << trial;
+  }
+}
+
 TEST(DepthBuffer, HoleFillingClosesScanLineGapsButKeepsSilhouettes) {
   // A near wall (depth 5) drawn as scan lines 4 px apart in front of a far wall (depth 30),
   // covering columns 10..29 only.

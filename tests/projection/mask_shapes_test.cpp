@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 namespace landmarker {
@@ -128,6 +129,23 @@ TEST(MaskShapes, VerticalRowGapsAreTheSpacingOfScanLines) {
   // Points on one row only: no vertical gaps.
   EXPECT_EQ(VerticalRowGaps({{1.0f, 3.0f}, {2.0f, 3.0f}, {3.0f, 3.0f}}, {0.9f}),
             std::vector<float>{0.0f});
+}
+
+TEST(MaskShapes, VerticalRowGapsDoNotDependOnPointOrderOrOnFarColumns) {
+  // Columns are bucketed by a counting sort over their span; a point a million pixels away
+  // (alone in its column) makes the span too wide for that and must give the same gaps.
+  std::vector<Eigen::Vector2f> pts;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> u(0.0f, 30.0f), v(0.0f, 60.0f);
+  for (int i = 0; i < 400; ++i) pts.emplace_back(u(rng), v(rng));
+  const std::vector<float> quantiles{0.1f, 0.5f, 0.9f, 1.0f};
+  const std::vector<float> gaps = VerticalRowGaps(pts, quantiles);
+  EXPECT_GT(gaps[0], 0.0f);
+  std::vector<Eigen::Vector2f> shuffled = pts;
+  std::shuffle(shuffled.begin(), shuffled.end(), rng);
+  EXPECT_EQ(VerticalRowGaps(shuffled, quantiles), gaps);
+  shuffled.emplace_back(1e6f, 5.0f);
+  EXPECT_EQ(VerticalRowGaps(shuffled, quantiles), gaps);
 }
 
 TEST(MaskShapes, ColumnClosingBridgesShortVerticalGapsOnly) {
