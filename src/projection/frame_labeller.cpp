@@ -273,25 +273,6 @@ void ProcessLandmark(LandmarkFrame& lf, const LandmarkCloud& cloud, const Camera
   }
 }
 
-// The landmarks' indices in `frames` by their expected cost, largest first: their points plus
-// the pixels of their box's image (its diagonal seen from the camera, squared).
-std::vector<std::size_t> LargestFirst(const std::vector<LandmarkFrame>& frames,
-                                      const LandmarkScene& scene, const CameraView& view) {
-  std::vector<std::pair<double, std::size_t>> cost(frames.size());
-  const Eigen::Vector3d eye = view.centre_in_map();
-  for (std::size_t n = 0; n < frames.size(); ++n) {
-    const LandmarkCloud& cloud = scene.clouds[static_cast<std::size_t>(frames[n].k)];
-    const Eigen::Vector3d lo = cloud.lo.cast<double>(), hi = cloud.hi.cast<double>();
-    const double range = std::max(1.0, (0.5 * (lo + hi) - eye).norm());
-    const double side_px = view.focal() * (hi - lo).norm() / range;
-    cost[n] = {-(side_px * side_px + static_cast<double>(cloud.points.size())), n};
-  }
-  std::sort(cost.begin(), cost.end());
-  std::vector<std::size_t> order(frames.size());
-  for (std::size_t n = 0; n < frames.size(); ++n) order[n] = cost[n].second;
-  return order;
-}
-
 }  // namespace
 
 BinaryMask InstanceMask::FullMask(int width, int height) const {
@@ -326,13 +307,10 @@ FrameLabels LabelFrame(const LabelFrameInput& in, const ProjectionOptions& o) {
     frames.emplace_back();
     frames.back().k = static_cast<int>(k);
   }
-  // Largest first, so that a near tree's mask does not start last and keep one thread busy
-  // alone; the order of `frames` (and so of the result) stays that of the landmarks.
-  const std::vector<std::size_t> order = LargestFirst(frames, in.scene, view);
 #pragma omp parallel for schedule(dynamic, 1)
-  for (std::size_t n = 0; n < order.size(); ++n) {
-    LandmarkFrame& lf = frames[order[n]];
-    ProcessLandmark(lf, in.scene.clouds[static_cast<std::size_t>(lf.k)], view, result.depth, o);
+  for (std::size_t n = 0; n < frames.size(); ++n) {
+    ProcessLandmark(frames[n], in.scene.clouds[static_cast<std::size_t>(frames[n].k)], view,
+                    result.depth, o);
   }
   for (const LandmarkFrame& lf : frames) {
     if (lf.image_points == 0) {
