@@ -72,6 +72,9 @@ void WindowMinima(const std::vector<float>& src, int width, int height, int y, i
 // be below d - tolerance because of d). Rows are independent, so they run in parallel.
 void FillAlong(const std::vector<float>& src, std::vector<float>& dst, int width, int height,
                int radius, bool vertical, const ProjectionOptions& o) {
+  // DepthTolerance's two terms.
+  const float tol_m = static_cast<float>(o.depth_tolerance_m);
+  const float tol_rel = static_cast<float>(o.depth_tolerance_rel);
 #pragma omp parallel
   {
     std::vector<float> before(static_cast<std::size_t>(width)), after(before.size());
@@ -79,14 +82,18 @@ void FillAlong(const std::vector<float>& src, std::vector<float>& dst, int width
     for (int y = 0; y < height; ++y) {
       WindowMinima(src, width, height, y, radius, vertical, before, after);
       float* d = dst.data() + static_cast<std::size_t>(y) * width;
+      // Branch-free, so that the loop vectorises: with no depth on a side `enclosing` is
+      // kNoDepth, and kNoDepth - kNoDepth is NaN, which fails every comparison.
       for (int x = 0; x < width; ++x) {
         const float enclosing = std::max(after[x], before[x]);
-        if (enclosing == kNoDepth) continue;
+        const float nearest = std::min(after[x], before[x]);
+        const float here = d[x];
         // A gap between scan lines lies within one surface, so the depths on both sides agree.
         // Between two different surfaces (a sign board above, a car below) the pixel may well
         // show what is behind them: filling it there cut the feet of far poles.
-        if (std::min(after[x], before[x]) < enclosing - DepthTolerance(enclosing, o)) continue;
-        if (d[x] == kNoDepth || enclosing < d[x] - DepthTolerance(d[x], o)) d[x] = enclosing;
+        const bool one_surface = nearest >= enclosing - std::max(tol_m, tol_rel * enclosing);
+        const bool behind = (here == kNoDepth) | (enclosing < here - std::max(tol_m, tol_rel * here));
+        d[x] = ((enclosing != kNoDepth) & one_surface & behind) ? enclosing : here;
       }
     }
   }
