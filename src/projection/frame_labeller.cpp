@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace landmarker {
 namespace {
@@ -322,10 +323,21 @@ FrameLabels LabelFrame(const LabelFrameInput& in, const ProjectionOptions& o) {
   result.timings.landmarks_ms = MillisecondsSince(start);
 
   // 4. Overlaps: each pixel goes to the nearest landmark there (ties: the earlier landmark).
+  //    Claims are kept over the union of the kept landmarks' ROIs only.
   start = Clock::now();
-  std::vector<float> claim(static_cast<std::size_t>(W) * H, kNoDepth);
+  Roi all{W, H, 0, 0};
+  int all_x1 = -1, all_y1 = -1;
+  for (const LandmarkFrame& lf : frames) {
+    if (!lf.kept) continue;
+    all.x0 = std::min(all.x0, lf.roi.x0);
+    all.y0 = std::min(all.y0, lf.roi.y0);
+    all_x1 = std::max(all_x1, lf.roi.x0 + lf.roi.w);
+    all_y1 = std::max(all_y1, lf.roi.y0 + lf.roi.h);
+  }
+  all.w = std::max(0, all_x1 - all.x0);
+  all.h = std::max(0, all_y1 - all.y0);
+  std::vector<float> claim(static_cast<std::size_t>(all.w) * all.h, kNoDepth);
   std::vector<int> claimant(claim.size(), -1);
-  const auto pixel = [W](int x, int y) { return static_cast<std::size_t>(y) * W + x; };
   for (std::size_t n = 0; n < frames.size(); ++n) {
     const LandmarkFrame& lf = frames[n];
     if (!lf.kept) continue;
@@ -333,7 +345,7 @@ FrameLabels LabelFrame(const LabelFrameInput& in, const ProjectionOptions& o) {
       for (int x = 0; x < lf.roi.w; ++x) {
         const std::size_t r = static_cast<std::size_t>(y) * lf.roi.w + x;
         if (!lf.mask.pixels[r]) continue;
-        const std::size_t j = pixel(lf.roi.x0 + x, lf.roi.y0 + y);
+        const std::size_t j = all.Index(lf.roi.x0 + x, lf.roi.y0 + y);
         if (lf.depth[r] < claim[j]) {
           claim[j] = lf.depth[r];
           claimant[j] = static_cast<int>(n);
@@ -341,6 +353,10 @@ FrameLabels LabelFrame(const LabelFrameInput& in, const ProjectionOptions& o) {
       }
     }
   }
+  // Each landmark's pixels that another one claimed go; what is left is its instance
+  // (independent per landmark, so in parallel; kept in landmark order).
+  std::vector<std::optional<InstanceMask>> instances(frames.size());
+#pragma omp parallel for schedule(dynamic, 1)
   for (std::size_t n = 0; n < frames.size(); ++n) {
     LandmarkFrame& lf = frames[n];
     if (!lf.kept) continue;
@@ -348,16 +364,13 @@ FrameLabels LabelFrame(const LabelFrameInput& in, const ProjectionOptions& o) {
     for (int y = 0; y < lf.roi.h; ++y) {
       for (int x = 0; x < lf.roi.w; ++x) {
         const std::size_t r = static_cast<std::size_t>(y) * lf.roi.w + x;
-        if (mask.pixels[r] && claimant[pixel(lf.roi.x0 + x, lf.roi.y0 + y)] != static_cast<int>(n)) {
+        if (mask.pixels[r] && claimant[all.Index(lf.roi.x0 + x, lf.roi.y0 + y)] != static_cast<int>(n)) {
           mask.pixels[r] = 0;
         }
       }
     }
     const std::int64_t area = mask.Area();
-    if (area < o.min_area_px) {
-      ++result.drops.small;
-      continue;
-    }
+    if (area < o.min_area_px) continue;
     const PixelBox local = mask.Box();
     InstanceMask inst;
     inst.landmark_index = lf.k;
@@ -384,7 +397,15 @@ FrameLabels LabelFrame(const LabelFrameInput& in, const ProjectionOptions& o) {
     const bool at_border = inst.box.x == 0 || inst.box.y == 0 || inst.box.x + inst.box.w == W ||
                            inst.box.y + inst.box.h == H;
     inst.truncated = at_border && lf.image_points < static_cast<int>(lf.points.size());
-    result.instances.push_back(std::move(inst));
+    instances[n] = std::move(inst);
+  }
+  for (std::size_t n = 0; n < frames.size(); ++n) {
+    if (!frames[n].kept) continue;
+    if (instances[n]) {
+      result.instances.push_back(std::move(*instances[n]));
+    } else {
+      ++result.drops.small;
+    }
   }
   result.timings.overlap_ms = MillisecondsSince(start);
   return result;
