@@ -278,6 +278,42 @@ TEST(LabelFrame, APartlyHiddenLandmarkGetsOnlyItsVisiblePart) {
   }
 }
 
+TEST(LabelFrame, WhereTwoLandmarksOverlapTheNearerOneGetsThePixels) {
+  // A second pole just in front of the tree's trunk on the camera's line of sight, nearer than
+  // the occlusion tolerance (so the depth buffer does not cut the trunk's mask): its pixels
+  // are its own, the tree's mask goes around it, and no pixel is in two instances.
+  constexpr int kNearPole = 5;
+  const World without = MakeWorld();
+  World w = without;
+  const Eigen::Vector3d at(17.56, -2.92, 0.0);  // 0.45 m before the trunk's axis
+  w.world.AddCylinder(at, 0.1, 4.0, kNearPole);
+  w.map = PointCloud();
+  for (double x : {0.0, 3.0, 6.0}) {
+    w.world.Scan({x, 0.3, 1.73}, -60, 60, 0.08, -24, 26, 0.25, 60.0, w.map);
+  }
+  w.landmarks.landmarks.push_back(MakeLandmark(kNearPole, "pole", at, 4.0, 0.2));
+  const Labelled l = Label(w, Method("hull"));
+  const InstanceMask* pole = Find(l.labels, kNearPole);
+  const InstanceMask* tree = Find(l.labels, kTree);
+  ASSERT_NE(pole, nullptr);
+  ASSERT_NE(tree, nullptr);
+  const int W = l.camera.width, H = l.camera.height;
+  const BinaryMask pole_truth = test::InstanceOf(l.truth, W, H, kNearPole);
+  const BinaryMask tree_truth = test::InstanceOf(l.truth, W, H, kTree);
+  // The pole does hide part of the tree's true outline.
+  const BinaryMask tree_alone =
+      test::InstanceOf(without.world.Render(l.camera, test::ForwardCamera({2, 0, 1.65})), W, H, kTree);
+  ASSERT_GT(tree_alone.Area(), tree_truth.Area() + 50);
+  EXPECT_GE(IouWithTruth(l, kNearPole), 0.8);
+  EXPECT_GE(IouWithTruth(l, kTree), 0.8);
+  std::vector<int> owners(static_cast<std::size_t>(W) * H, 0);
+  for (const InstanceMask& inst : l.labels.instances) {
+    const BinaryMask full = inst.FullMask(W, H);
+    for (std::size_t i = 0; i < full.pixels.size(); ++i) owners[i] += full.pixels[i];
+  }
+  EXPECT_EQ(*std::max_element(owners.begin(), owners.end()), 1);
+}
+
 TEST(LabelFrame, ALandmarkAtTheBorderIsTruncated) {
   const World w = MakeWorld();
   // Turn right until the pole (8.5 deg left of the road from the camera) sits on the left image
