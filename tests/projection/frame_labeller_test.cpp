@@ -298,7 +298,6 @@ TEST(LabelFrame, WhereTwoLandmarksOverlapTheNearerOneGetsThePixels) {
   ASSERT_NE(pole, nullptr);
   ASSERT_NE(tree, nullptr);
   const int W = l.camera.width, H = l.camera.height;
-  const BinaryMask pole_truth = test::InstanceOf(l.truth, W, H, kNearPole);
   const BinaryMask tree_truth = test::InstanceOf(l.truth, W, H, kTree);
   // The pole does hide part of the tree's true outline.
   const BinaryMask tree_alone =
