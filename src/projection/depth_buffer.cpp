@@ -72,9 +72,6 @@ void WindowMinima(const std::vector<float>& src, int width, int height, int y, i
 // be below d - tolerance because of d). Rows are independent, so they run in parallel.
 void FillAlong(const std::vector<float>& src, std::vector<float>& dst, int width, int height,
                int radius, bool vertical, const ProjectionOptions& o) {
-  // DepthTolerance's two terms.
-  const float tol_m = static_cast<float>(o.depth_tolerance_m);
-  const float tol_rel = static_cast<float>(o.depth_tolerance_rel);
 #pragma omp parallel
   {
     std::vector<float> before(static_cast<std::size_t>(width)), after(before.size());
@@ -91,8 +88,8 @@ void FillAlong(const std::vector<float>& src, std::vector<float>& dst, int width
         // A gap between scan lines lies within one surface, so the depths on both sides agree.
         // Between two different surfaces (a sign board above, a car below) the pixel may well
         // show what is behind them: filling it there cut the feet of far poles.
-        const bool one_surface = nearest >= enclosing - std::max(tol_m, tol_rel * enclosing);
-        const bool behind = (here == kNoDepth) | (enclosing < here - std::max(tol_m, tol_rel * here));
+        const bool one_surface = nearest >= enclosing - DepthTolerance(enclosing, o);
+        const bool behind = (here == kNoDepth) | (enclosing < here - DepthTolerance(here, o));
         d[x] = ((enclosing != kNoDepth) & one_surface & behind) ? enclosing : here;
       }
     }
