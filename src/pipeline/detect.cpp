@@ -139,14 +139,13 @@ DetectionResult DetectLandmarks(const PointCloud& map, const DetectionOptions& o
   }
   result.seconds_classify = SecondsSince(classify_start);
 
-  result.landmarks.frame = "map";
-  result.landmarks.map_offset = map.origin;
+  result.landmarks.frame = result.candidates.frame = "map";
+  result.landmarks.map_offset = result.candidates.map_offset = map.origin;
   for (std::size_t c = 0; c < result.decisions.size(); ++c) {
     const ClusterDecision& d = result.decisions[c];
-    if (d.class_index < 0) continue;
+    if (!d.candidate && d.class_index < 0) continue;
     const ClusterGeometry& g = result.segmentation.clusters[c].geometry;
     Landmark l;
-    l.id = static_cast<int>(result.landmarks.landmarks.size()) + 1;
     l.class_name = d.class_name;
     l.score = d.score;
     l.centroid = g.centroid;
@@ -162,7 +161,14 @@ DetectionResult DetectLandmarks(const PointCloud& map, const DetectionOptions& o
         l.diameter = stem->diameter;
       }
     }
-    result.landmarks.landmarks.push_back(l);
+    if (d.candidate) {
+      result.candidates.landmarks.push_back(l);
+      result.candidates.landmarks.back().id = d.cluster_id;
+    }
+    if (d.class_index >= 0) {
+      l.id = static_cast<int>(result.landmarks.landmarks.size()) + 1;
+      result.landmarks.landmarks.push_back(l);
+    }
   }
   result.seconds_total = SecondsSince(start);
   return result;

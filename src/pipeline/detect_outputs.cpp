@@ -78,6 +78,9 @@ void WriteDetectionOutputs(const std::filesystem::path& folder, const PointCloud
   LandmarkSet landmarks = result.landmarks;
   landmarks.origin = origin;
   WriteLandmarksJson(folder / "landmarks.json", landmarks);
+  LandmarkSet candidates = result.candidates;
+  candidates.origin = origin;
+  WriteLandmarksJson(folder / "candidates.json", candidates);
   if (origin) {
     WriteFileAtomic(folder / "landmarks.geojson", LandmarksGeoJson(landmarks, *origin));
   } else {

@@ -35,7 +35,8 @@ TEST(DetectCli, RulesOnASyntheticMap) {
   const auto summary = nlohmann::json::parse(r.out);
   EXPECT_EQ(summary["landmarks"], 1);
   EXPECT_EQ(summary["georeferenced"], true);
-  for (const char* file : {"landmarks.json", "landmarks.geojson", "clusters.pcd", "clusters.csv", "config.yaml"}) {
+  for (const char* file : {"landmarks.json", "landmarks.geojson", "candidates.json", "clusters.pcd",
+                           "clusters.csv", "config.yaml"}) {
     EXPECT_TRUE(fs::exists(dir / "out" / file)) << file;
   }
   const LandmarkSet set = ReadLandmarksJson(dir / "out" / "landmarks.json");

@@ -163,6 +163,41 @@ TEST(Detect, RulePolesOverrideOtherClassesOnlyInModeAny) {
   EXPECT_EQ(DecisionAt(any, 2, -3).class_name, "tree");  // the bollard keeps the forest's class
 }
 
+TEST(Detect, CandidatesAreEveryClusterTheForestJudgedWithItsDecision) {
+  // What a person reviews to correct clusters.csv: the forest's rejects too, under their
+  // cluster ids, and nothing the filter dropped (the 16 m wide ground).
+  const PointCloud map = StreetScene();
+  const ForestModel none = ForestThatAlwaysSays(0);
+  const DetectionResult r = DetectLandmarks(map, RulePoles("none"), &none);
+  std::vector<int> judged;
+  for (const ClusterDecision& d : r.decisions) {
+    if (d.candidate) judged.push_back(d.cluster_id);
+  }
+  ASSERT_GE(judged.size(), 2u);  // the pole, the bollard, parts of the wall
+  ASSERT_LT(judged.size(), r.decisions.size());
+  ASSERT_EQ(r.candidates.landmarks.size(), judged.size());
+  for (std::size_t k = 0; k < judged.size(); ++k) {
+    const Landmark& c = r.candidates.landmarks[k];
+    const ClusterDecision& d = r.decisions[static_cast<std::size_t>(judged[k] - 1)];
+    EXPECT_EQ(c.id, judged[k]);
+    EXPECT_EQ(c.cluster_id, judged[k]);
+    EXPECT_EQ(c.class_name, d.class_name);
+    EXPECT_DOUBLE_EQ(c.score, d.score);
+  }
+  ASSERT_EQ(r.landmarks.landmarks.size(), 1u);
+  const Landmark& pole = r.landmarks.landmarks[0];
+  const auto same = std::find_if(r.candidates.landmarks.begin(), r.candidates.landmarks.end(),
+                                 [&](const Landmark& c) { return c.cluster_id == pole.cluster_id; });
+  ASSERT_NE(same, r.candidates.landmarks.end());
+  EXPECT_EQ(same->class_name, "pole");
+  EXPECT_EQ(same->centroid, pole.centroid);  // on its stem, as in landmarks.json
+  EXPECT_EQ(same->diameter, pole.diameter);
+  EXPECT_EQ(DecisionAt(r, 2, -3).class_name, "none");
+  EXPECT_EQ(std::count_if(r.candidates.landmarks.begin(), r.candidates.landmarks.end(),
+                          [](const Landmark& c) { return c.class_name == "none"; }),
+            static_cast<long>(judged.size()) - 1);
+}
+
 TEST(Detect, ForestWithoutModelIsAnError) {
   DetectionOptions options;
   try {
@@ -195,6 +230,15 @@ TEST(DetectOutputs, FilesAgreeWithTheResult) {
   ASSERT_TRUE(landmarks.origin.has_value());
   EXPECT_DOUBLE_EQ(landmarks.origin->latitude, 49.0);
   EXPECT_EQ(landmarks.map_offset, map.origin);
+  const LandmarkSet candidates = ReadLandmarksJson(dir / "candidates.json");
+  ASSERT_EQ(candidates.landmarks.size(), result.candidates.landmarks.size());
+  EXPECT_EQ(candidates.landmarks.size(), result.segmentation.clusters.size());  // rules judge all
+  ASSERT_TRUE(candidates.origin.has_value());
+  EXPECT_EQ(candidates.map_offset, map.origin);
+  for (std::size_t k = 0; k < candidates.landmarks.size(); ++k) {
+    EXPECT_EQ(candidates.landmarks[k].id, result.candidates.landmarks[k].cluster_id);
+    EXPECT_EQ(candidates.landmarks[k].class_name, result.candidates.landmarks[k].class_name);
+  }
 
   const auto geojson = nlohmann::json::parse(ReadFileToString(dir / "landmarks.geojson"));
   ASSERT_EQ(geojson["features"].size(), 1u);

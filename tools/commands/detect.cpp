@@ -94,11 +94,13 @@ const bool kRegistered = Register({
         "fragments, then per cluster either the pole rules (--method rules) or a loose geometric\n"
         "filter and the random forest (--method forest, the default; classes from the model).\n"
         "Writes into DIR: landmarks.json, landmarks.geojson (when MAP has a <name>.json or\n"
-        "map.json with a geodetic origin beside it, as build-map writes), clusters.pcd (x y z,\n"
-        "cluster, class = index into the landmark classes or -1), clusters.csv (one row per\n"
-        "cluster; correct its class column and pass it to 'train --samples clusters:FILE') and\n"
-        "config.yaml. Prints a JSON summary on stdout. Tune with the outliers, don, clustering,\n"
-        "columns, stitching, geometry, rules and detect sections (see print-config).",
+        "map.json with a geodetic origin beside it, as build-map writes), candidates.json (every\n"
+        "candidate with its class, none included, id = cluster id; 'label --landmarks' draws it\n"
+        "for review), clusters.pcd (x y z, cluster, class = index into the landmark classes or\n"
+        "-1), clusters.csv (one row per cluster; correct its class column and pass it to\n"
+        "'train --samples clusters:FILE') and config.yaml. Prints a JSON summary on stdout.\n"
+        "Tune with the outliers, don, clustering, columns, stitching, geometry, rules and detect\n"
+        "sections (see print-config).",
     .options = {{"--map", "MAP", "the map (.pcd .ply .bin .xyz .las) (required)"},
                 {"--output", "DIR", "output folder (required)"},
                 {"--method", "rules|forest", "detector (default: detect.method = forest)"},

@@ -118,6 +118,10 @@ struct DetectionResult {
   SegmentationResult segmentation;
   std::vector<ClusterDecision> decisions;  ///< one per cluster
   LandmarkSet landmarks;                   ///< ids 1.., frame "map", map_offset = map origin
+  /// Every candidate (forest: passed the filter; rules: every cluster) as a landmark record
+  /// with its decision, class "none" included, id = cluster_id: what a person looks at to
+  /// correct clusters.csv (`label` draws it like landmarks.json).
+  LandmarkSet candidates;
   double seconds_classify = 0.0;
   double seconds_total = 0.0;
 };

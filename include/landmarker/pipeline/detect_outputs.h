@@ -2,6 +2,8 @@
 // The files `detect` writes into its output folder:
 //   landmarks.json     the landmarks (schema of io/landmarks_json.h), with origin when known
 //   landmarks.geojson  WGS84 points with id/class/score/height/diameter (georeferenced maps)
+//   candidates.json    every candidate with its decision, none included, id = cluster id (the
+//                      same schema: `label` draws it, so a person sees what to correct)
 //   clusters.pcd       every cluster's points: x y z + float fields cluster (id) and class
 //                      (index into the landmark classes, -1 for none / filtered)
 //   clusters.csv       one row per cluster, columns kClusterCsvColumns (first two fixed:
