@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Scores detect on the hand-labelled real scans of datasets/real_labels (KITTI object and raw
-# scans, the PJLab intersection; see its README.md): detect on each scan, then one pooled eval
+# scans, the PJLab intersection, the nuScenes sweep; see its README.md): detect on each scan, then one pooled eval
 # per method. None of these scans is in the shipped model's training data.
 # usage: tools/eval_real_labels.sh [BUILD_DIR] [OUT_DIR] [detect options...]
 #   real data: $LANDMARKER_DATA or ../shared/data; scans whose cloud is missing are skipped.

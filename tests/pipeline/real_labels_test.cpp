@@ -1,5 +1,5 @@
 // The hand-labelled real scans of datasets/real_labels (KITTI object and raw scans, the PJLab
-// intersection): none of them is training data, so they are the fair real-data check of the
+// intersection, the nuScenes sweep): none of them is training data, so they are the fair real-data check of the
 // shipped model. The labels sit on the front end's candidates; if the front end changes, this
 // test says which labels no longer have one.
 #include "landmarker/classify/forest.h"
@@ -73,8 +73,8 @@ TEST(RealData, HandLabelledScansScoreTheShippedForest) {
   const EvaluationReport report = EvaluateLandmarks(pairs, eval);
   std::printf("shipped forest on %zu hand-labelled real scans (%d labels):\n%s", scans.size(), labels,
               FormatEvaluationTable(report).c_str());
-  if (scans.size() < 8) return;  // the floors below are for the full set
-  // Measured 0.55 / 0.71 (README); floors well below, to catch a broken model or front end.
+  if (scans.size() < 9) return;  // the floors below are for the full set
+  // Measured 0.62 / 0.76 (README); floors well below, to catch a broken model or front end.
   EXPECT_GE(report.classes[0].f1, 0.35) << "pole";
   EXPECT_GE(report.classes[1].f1, 0.5) << "tree";
 }
