@@ -2,6 +2,7 @@
 
 #include "landmarker/core/atomic_file.h"
 #include "landmarker/core/error.h"
+#include "landmarker/export/label_placement.h"
 
 #include <fmt/format.h>
 #include <opencv2/imgcodecs.hpp>
@@ -9,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 namespace landmarker {
 namespace {
@@ -110,27 +112,56 @@ void DrawOverlay(RgbImage& image, const std::vector<OverlayInstance>& instances,
     }
   }
 
-  // Boxes and their text ("tree #12 8.4 m", "~" marks a truncated instance).
+  // Boxes, then their text ("tree #12 8.4 m", "~" marks a truncated instance), placed so that
+  // texts do not cover each other or the legend; the nearest instances choose first, and a
+  // text moved off its box gets a thin line to it.
+  const int line = 16, width = 190;
+  const int lines = static_cast<int>(class_names.size()) + (style.title.empty() ? 0 : 1);
+  const PixelBox legend{0, 0, std::min(width, image.width), std::min(lines * line + 8, image.height)};
   std::vector<int> counts(class_names.size(), 0);
+  std::vector<std::string> texts;
+  std::vector<int> baselines;
   for (const auto& inst : instances) {
-    const auto colour = Colour(ClassColour(inst.class_index));
-    cv::rectangle(mat, cv::Rect(inst.box.x, inst.box.y, inst.box.w, inst.box.h), colour, 1);
+    cv::rectangle(mat, cv::Rect(inst.box.x, inst.box.y, inst.box.w, inst.box.h),
+                  Colour(ClassColour(inst.class_index)), 1);
     const std::string name = inst.class_index >= 0 && inst.class_index < static_cast<int>(class_names.size())
                                  ? class_names[static_cast<std::size_t>(inst.class_index)]
                                  : "?";
     if (inst.class_index >= 0 && inst.class_index < static_cast<int>(counts.size())) {
       ++counts[static_cast<std::size_t>(inst.class_index)];
     }
-    const std::string text = fmt::format("{} #{} {:.1f} m{}", name, inst.landmark_id, inst.distance_m,
-                                         inst.truncated ? " ~" : "");
-    const int ty = inst.box.y > 14 ? inst.box.y - 4 : std::min(image.height - 4, inst.box.y + inst.box.h + 12);
-    DrawText(mat, text, cv::Point(std::max(0, inst.box.x), ty), colour, 0.4);
+    texts.push_back(fmt::format("{} #{} {:.1f} m{}", name, inst.landmark_id, inst.distance_m,
+                                inst.truncated ? " ~" : ""));
+  }
+  std::vector<std::size_t> order(instances.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return instances[a].distance_m < instances[b].distance_m;
+  });
+  std::vector<LabelRequest> requests;
+  for (std::size_t i : order) {
+    int baseline = 0;
+    const cv::Size size = cv::getTextSize(texts[i], cv::FONT_HERSHEY_SIMPLEX, 0.4, 3, &baseline);
+    requests.push_back({instances[i].box, size.width, size.height + baseline});
+    baselines.push_back(baseline);
+  }
+  const std::vector<PixelBox> spots = PlaceLabels(requests, image.width, image.height, {legend});
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const OverlayInstance& inst = instances[order[k]];
+    const PixelBox& t = spots[k];
+    const auto colour = Colour(ClassColour(inst.class_index));
+    const bool above = t.y + t.h <= inst.box.y;
+    const int gap = above ? inst.box.y - (t.y + t.h) : t.y - (inst.box.y + inst.box.h);
+    if (gap > 3) {
+      const int tx = std::clamp(inst.box.x, t.x, t.x + t.w - 1);
+      cv::line(mat, cv::Point(tx, above ? t.y + t.h : t.y),
+               cv::Point(inst.box.x, above ? inst.box.y : inst.box.y + inst.box.h), colour, 1);
+    }
+    DrawText(mat, texts[order[k]], cv::Point(t.x, t.y + t.h - baselines[k]), colour, 0.4);
   }
 
   // Legend: title, then one swatch + "name (count)" per class.
-  const int line = 16, width = 190;
-  const int lines = static_cast<int>(class_names.size()) + (style.title.empty() ? 0 : 1);
-  cv::Mat region = mat(cv::Rect(0, 0, std::min(width, image.width), std::min(lines * line + 8, image.height)));
+  cv::Mat region = mat(cv::Rect(legend.x, legend.y, legend.w, legend.h));
   region *= 0.4;
   int y = line;
   if (!style.title.empty()) {

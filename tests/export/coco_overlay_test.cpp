@@ -52,7 +52,7 @@ TEST(CocoOverlay, TintsTheMaskAndLeavesTheRestOfTheImage) {
     const RgbImage overlay = ReadRgbImage(f.dir / "out" / "cam_0001.png");
     ASSERT_EQ(overlay.width, 200);
     const std::uint8_t* inside = overlay.at(160, 70);
-    const std::uint8_t* outside = overlay.at(100, 90);  // away from mask, box text and legend
+    const std::uint8_t* outside = overlay.at(40, 85);  // away from mask, box, its text and legend
     EXPECT_TRUE(inside[0] != 128 || inside[1] != 128 || inside[2] != 128);
     // The tree colour dominates inside the mask.
     EXPECT_EQ(ClassColour(1)[1] > ClassColour(1)[0], inside[1] > inside[0]);
