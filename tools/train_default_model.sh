@@ -4,10 +4,30 @@
 # frames, HDL-64E density; every 4th scan and the accumulated map of each drive, since detect
 # runs on maps), the DALES objects and the SemanticKITTI seq 07 scans of the real data folder
 # (each used only when present). Deterministic: the same inputs give the same model.
-# usage: tools/train_default_model.sh [BUILD_DIR]   (real data: $LANDMARKER_DATA or ../shared/data)
+# usage: tools/train_default_model.sh [BUILD_DIR] [--output M.yml.gz] [--samples KIND:PATH]...
+#   (real data: $LANDMARKER_DATA or ../shared/data)
+# --output writes the model (and M_report.txt beside it) elsewhere instead of replacing the
+# shipped one; each --samples adds a source to the recipe, e.g. a corrected clusters.csv:
+#   tools/train_default_model.sh build --output my.yml.gz --samples clusters:OUT/detect/clusters.csv
 set -euo pipefail
+caller="$PWD"
+from_caller() { if [[ "$1" == /* ]]; then echo "$1"; else echo "$caller/$1"; fi; }
 cd "$(dirname "$0")/.."
-BUILD_DIR="${1:-build}"
+BUILD_DIR=build
+if [[ $# -gt 0 && "$1" != --* ]]; then BUILD_DIR="$1"; shift; fi
+MODEL=config/models/default.yml.gz
+extra=()
+while [[ $# -gt 0 ]]; do
+  case "$1" in
+    --output) [[ $# -ge 2 ]] || { echo "--output needs a file" >&2; exit 2; }; MODEL="$(from_caller "$2")"; shift 2 ;;
+    --samples)
+      [[ $# -ge 2 && "$2" == *:* ]] || { echo "--samples needs KIND:PATH" >&2; exit 2; }
+      extra+=(--samples "${2%%:*}:$(from_caller "${2#*:}")"); shift 2 ;;
+    *) echo "unknown argument '$1' (usage: $0 [BUILD_DIR] [--output M.yml.gz] [--samples KIND:PATH]...)" >&2; exit 2 ;;
+  esac
+done
+[[ "$MODEL" == *.yml.gz || "$MODEL" == *.yml ]] || { echo "--output must end in .yml.gz or .yml" >&2; exit 2; }
+REPORT="${MODEL%.gz}"; REPORT="${REPORT%.yml}_report.txt"
 LM="$BUILD_DIR/landmarker"
 DATA="${LANDMARKER_DATA:-../shared/data}"
 SIM_DIR="$BUILD_DIR/default_model_drives"
@@ -48,7 +68,8 @@ else
   echo "note: $DATA/semantickitti_seq07 not found, training without SemanticKITTI" >&2
 fi
 
-"$LM" train --output config/models/default.yml.gz "${samples[@]}" --cv 5 --progress none --quiet \
-  > "$BUILD_DIR/default_report.txt"
-mv "$BUILD_DIR/default_report.txt" config/models/default_report.txt
-cat config/models/default_report.txt
+samples+=("${extra[@]}")
+
+"$LM" train --output "$MODEL" "${samples[@]}" --cv 5 --progress none --quiet > "$BUILD_DIR/default_report.txt"
+mv "$BUILD_DIR/default_report.txt" "$REPORT"
+cat "$REPORT"
