@@ -9,6 +9,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <fstream>
 #include <map>
 
@@ -112,6 +113,36 @@ TEST_F(LabelCli, LandmarksFromAnotherMapFrameAreRefused) {
   EXPECT_NE(r.err.find("another map frame"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("m apart"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out));
+}
+
+TEST_F(LabelCli, CandidatesOfDetectAreDrawnUnderTheirClusterIdsWithNone) {
+  // The review step of the semi-automatic loop: label draws detect's candidates.json, the
+  // rejected ones as category "none", each under the cluster id clusters.csv uses.
+  const fs::path det = dir_ / "detect";
+  const auto d = test::RunCli({"detect", "--map", map_.string(), "--output", det.string(),
+                               "--quiet", "--progress", "none"});
+  ASSERT_EQ(d.exit_code, 0) << d.err;
+  const auto candidates = nlohmann::json::parse(std::ifstream(det / "candidates.json"));
+  std::map<int, std::string> class_of;
+  for (const auto& c : candidates["landmarks"]) {
+    EXPECT_EQ(c["id"], c["cluster_id"]);
+    class_of[c["id"].get<int>()] = c["class"].get<std::string>();
+  }
+  ASSERT_TRUE(std::any_of(class_of.begin(), class_of.end(), [](const auto& kv) { return kv.second == "none"; }));
+  const fs::path out = dir_ / "review";
+  const auto r = Label(Sim().drive, det / "candidates.json", out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto coco = nlohmann::json::parse(std::ifstream(out / "coco" / "image_02.json"));
+  std::map<int, std::string> category;
+  for (const auto& c : coco["categories"]) category[c["id"].get<int>()] = c["name"].get<std::string>();
+  int none = 0;
+  for (const auto& a : coco["annotations"]) {
+    const int id = a["landmark_id"].get<int>();
+    ASSERT_TRUE(class_of.count(id)) << "annotation of landmark " << id << ", no such candidate";
+    EXPECT_EQ(category[a["category_id"].get<int>()], class_of[id]);
+    none += class_of[id] == "none";
+  }
+  EXPECT_GT(none, 0);
 }
 
 }  // namespace
