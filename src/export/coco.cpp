@@ -232,7 +232,13 @@ CocoDataset ParseCoco(const std::string& text, const std::string& source) {
           if (!p.is_array() || p.size() < 6 || p.size() % 2) {
             throw InputError(source, where + ": each polygon needs >= 3 x,y pairs");
           }
-          a.polygons.push_back(p.get<std::vector<double>>());
+          auto flat = p.get<std::vector<double>>();
+          if (!AllWithinPolygonRange(flat)) {
+            throw InputError(source, where + fmt::format(": a polygon coordinate is not a finite "
+                                                         "number within +-{:g} px",
+                                                         kMaxPolygonCoordinate));
+          }
+          a.polygons.push_back(std::move(flat));
         }
       }
     }

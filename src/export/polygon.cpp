@@ -115,7 +115,17 @@ void Append(std::vector<double>& flat, const Corner& c, const PixelBox& box) {
   flat.push_back(c.y + box.y);
 }
 
+// The first column whose centre is at or right of x, clamped to [0, width].
+int ToColumn(double x, int width) {
+  return static_cast<int>(std::clamp(std::ceil(x - 0.5), 0.0, static_cast<double>(width)));
+}
+
 }  // namespace
+
+bool AllWithinPolygonRange(const std::vector<double>& flat) {
+  return std::all_of(flat.begin(), flat.end(),
+                     [](double v) { return std::isfinite(v) && std::abs(v) <= kMaxPolygonCoordinate; });
+}
 
 Polygons MaskToPolygons(const BinaryMask& mask) {
   const PixelBox box = mask.Box();
@@ -181,7 +191,7 @@ BinaryMask PolygonsToMask(const Polygons& polygons, int width, int height) {
   std::vector<double> crossings;
   for (const auto& flat : polygons) {
     const std::size_t n = flat.size() / 2;
-    if (n < 3) continue;
+    if (n < 3 || !AllWithinPolygonRange(flat)) continue;
     for (int y = 0; y < height; ++y) {
       const double yc = y + 0.5;
       crossings.clear();
@@ -193,9 +203,10 @@ BinaryMask PolygonsToMask(const Polygons& polygons, int width, int height) {
       }
       std::sort(crossings.begin(), crossings.end());
       for (std::size_t k = 0; k + 1 < crossings.size(); k += 2) {
-        // Pixel x is inside when its centre x + 0.5 lies in [a, b).
-        const int first = std::max(0, static_cast<int>(std::ceil(crossings[k] - 0.5)));
-        const int last = std::min(width - 1, static_cast<int>(std::ceil(crossings[k + 1] - 0.5)) - 1);
+        // Pixel x is inside when its centre x + 0.5 lies in [a, b). Clamped while still a
+        // double: a crossing far outside the image does not fit an int.
+        const int first = ToColumn(crossings[k], width);
+        const int last = ToColumn(crossings[k + 1], width) - 1;
         for (int x = first; x <= last; ++x) mask.set(x, y);
       }
     }

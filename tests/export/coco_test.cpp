@@ -73,5 +73,24 @@ TEST(Coco, InconsistentFilesAreRejected) {
   expect_error(unknown_image, "annotation of a missing image");
 }
 
+// Found by fuzzing: a coordinate of 1e300 reached the rasteriser and overflowed an int.
+TEST(Coco, PolygonCoordinatesOutOfRangeAreRejectedNamingTheAnnotation) {
+  const std::string base = CocoToJson(SmallDataset(MaskFormat::kPolygon));
+  const auto at = base.find("\"segmentation\":[[") + std::string("\"segmentation\":[[").size();
+  // (1e400 never gets here: the JSON parser already rejects it as an overflow.)
+  for (const std::string value : {"1e300", "-2e7"}) {
+    std::string text = base;
+    text.insert(at, value + ",0,");
+    try {
+      ParseCoco(text, "far.json");
+      ADD_FAILURE() << "accepted " << value;
+    } catch (const Error& e) {
+      EXPECT_THAT(e.what(), ::testing::HasSubstr("far.json")) << value;
+      EXPECT_THAT(e.what(), ::testing::HasSubstr("annotations[0]")) << value;
+      EXPECT_THAT(e.what(), ::testing::HasSubstr("polygon coordinate")) << value;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace landmarker

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
 
 namespace landmarker {
@@ -48,6 +49,22 @@ TEST(Polygon, SeparateBlobsAreSeparatePolygons) {
 }
 
 TEST(Polygon, EmptyMaskHasNoPolygon) { EXPECT_TRUE(MaskToPolygons(BinaryMask(4, 4)).empty()); }
+
+// Found by fuzzing: a crossing at 1e300 was cast to int (undefined; here it emptied the row).
+TEST(Polygon, PartsFarOutsideTheImageAreCutOff) {
+  const Polygons p = {{-1e6, 1, 9e6, 1, 9e6, 3, -1e6, 3}};
+  EXPECT_EQ(PolygonsToMask(p, 4, 5), Draw(4, 5, {"....", "####", "####", "....", "...."}));
+}
+
+TEST(Polygon, PolygonsWithCoordinatesOutOfRangeAreSkipped) {
+  const Polygons p = {{0, 0, 1e300, 0, 1e300, 2, 0, 2},
+                      {0, 0, std::numeric_limits<double>::quiet_NaN(), 0, 2, 2},
+                      {0, 3, 2, 3, 2, 4, 0, 4}};
+  EXPECT_FALSE(AllWithinPolygonRange(p[0]));
+  EXPECT_FALSE(AllWithinPolygonRange(p[1]));
+  EXPECT_TRUE(AllWithinPolygonRange(p[2]));
+  EXPECT_EQ(PolygonsToMask(p, 4, 5), Draw(4, 5, {"....", "....", "....", "##..", "...."}));
+}
 
 TEST(Polygon, RandomMasksRoundTripExactly) {
   std::mt19937 rng(11);
