@@ -86,7 +86,7 @@ landmarker_module(segmentation DEPS core)
 landmarker_module(features     DEPS core segmentation)
 landmarker_module(classify     DEPS core io features segmentation)
 landmarker_module(export       DEPS core)
-landmarker_module(projection   DEPS core io dataset export)
+landmarker_module(projection   DEPS core io dataset export features)
 landmarker_module(sim          DEPS core config io geo dataset export)
 landmarker_module(batch        DEPS core config export)
 landmarker_module(pipeline     DEPS core config io geo dataset mapping segmentation features classify

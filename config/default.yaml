@@ -469,6 +469,8 @@ projection:
   foot_band_m: 0.4
   # clusters: add the map points inside the stem's cylinder above the foot band (DoN keeps only part of a pole)
   stem_fill: true
+  # masks include the silhouette of the stem's fitted cylinders (the LiDAR often saw only one side of a pole or trunk)
+  stem_silhouette: true
   # landmark points from clusters or the cylinder grow into connected map points up to this far (branches, crown edges detect missed); 0 = off [m]
   grow_reach_m: 3.0
   # growth: largest gap between connected map points [m]

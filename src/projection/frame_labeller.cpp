@@ -145,6 +145,39 @@ void DrawThinParts(LandmarkFrame& lf, const ThinParts& parts, const Eigen::Vecto
   }
 }
 
+// The silhouette of one stem section in the image: the convex hull of its two end circles
+// projected (the projection of a cylinder is the hull of its ends' projections), and the depth
+// of its nearest circle point.
+struct Silhouette {
+  std::vector<Eigen::Vector2f> polygon;
+  float depth = kNoDepth;
+};
+
+constexpr int kCirclePoints = 16;
+
+// A section with a circle point outside the view is left out.
+std::vector<Silhouette> StemSilhouettes(const std::vector<StemSection>& stem, const CameraView& view) {
+  std::vector<Silhouette> out;
+  std::vector<Eigen::Vector2f> uv;
+  ProjectedPoint p;
+  for (const StemSection& s : stem) {
+    uv.clear();
+    float depth = kNoDepth;
+    for (int i = 0; i < kCirclePoints; ++i) {
+      const float a = static_cast<float>(2.0 * M_PI * i / kCirclePoints);
+      const Eigen::Vector3f offset(s.radius * std::cos(a), s.radius * std::sin(a), 0.0f);
+      if (!view.Project(s.bottom + offset, p)) break;
+      uv.emplace_back(p.u, p.v);
+      depth = std::min(depth, p.depth);
+      if (!view.Project(s.top + offset, p)) break;
+      uv.emplace_back(p.u, p.v);
+      depth = std::min(depth, p.depth);
+    }
+    if (uv.size() == 2 * kCirclePoints) out.push_back({ConvexHull(uv), depth});
+  }
+  return out;
+}
+
 // Projects a landmark, decides which of its points are visible and builds its candidate mask.
 void ProcessLandmark(LandmarkFrame& lf, const LandmarkCloud& cloud, const CameraView& view,
                      const DepthBuffer& depth, const ProjectionOptions& o) {
@@ -196,14 +229,23 @@ void ProcessLandmark(LandmarkFrame& lf, const LandmarkCloud& cloud, const Camera
   }
   const int top_rise = concave ? static_cast<int>(std::lround(o.top_extension * line_gap)) : 0;
 
-  // ROI: the points' splats, padded by the kernel (at the top also by the top rise), clipped
-  // to the image.
+  // ROI: the points' splats and the stem's silhouette, padded by the kernel (at the top also by
+  // the top rise), clipped to the image.
   float umin = kNoDepth, umax = -kNoDepth, vmin = kNoDepth, vmax = -kNoDepth;
   for (std::size_t i = 0; i < lf.points.size(); ++i) {
     umin = std::min(umin, lf.points[i].u - lf.splats[i].half_u);
     umax = std::max(umax, lf.points[i].u + lf.splats[i].half_u);
     vmin = std::min(vmin, lf.points[i].v - lf.splats[i].half_v);
     vmax = std::max(vmax, lf.points[i].v + lf.splats[i].half_v);
+  }
+  std::vector<Silhouette> stem = StemSilhouettes(cloud.stem, view);
+  for (const Silhouette& s : stem) {
+    for (const auto& q : s.polygon) {
+      umin = std::min(umin, q.x());
+      umax = std::max(umax, q.x());
+      vmin = std::min(vmin, q.y());
+      vmax = std::max(vmax, q.y());
+    }
   }
   const int x0 = std::max(0, static_cast<int>(std::floor(umin)) - kernel);
   const int y0 = std::max(0, static_cast<int>(std::floor(vmin)) - std::max(kernel, top_rise));
@@ -259,6 +301,19 @@ void ProcessLandmark(LandmarkFrame& lf, const LandmarkCloud& cloud, const Camera
     lf.mask = CloseMask(marks, kernel);
   }
   if (split) DrawThinParts(lf, cloud.thin, origin, square_half);
+  // The stem's silhouette, at the depth of the stem's front where the landmark has no depth of
+  // its own (the side the LiDAR did not see), so that a landmark in front of it keeps its pixels.
+  for (Silhouette& s : stem) {
+    for (auto& q : s.polygon) q -= origin;
+    for (const PixelSpan& span : ConvexPolygonSpans(s.polygon, lf.roi.w, lf.roi.h)) {
+      const std::size_t row = static_cast<std::size_t>(span.y) * lf.roi.w;
+      for (int x = span.x0; x <= span.x1; ++x) {
+        lf.mask.pixels[row + x] = 1;
+        float& own = lf.own[row + x];
+        if (own == kNoDepth) own = s.depth;
+      }
+    }
+  }
 
   // Cut: remove pixels where something else is clearly nearer than the landmark.
   lf.depth = SpreadDepth(lf.own, lf.roi, kernel, zmin);

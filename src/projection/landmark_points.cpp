@@ -317,6 +317,7 @@ LandmarkScene BuildLandmarkScene(const LandmarkSet& set, const PointCloud& map,
       clouds[k].points = SmoothSurfaceNoise(clouds[k].points, noise).points;
       FinishBounds(clouds[k]);
     }
+    if (options.stem_silhouette) clouds[k].stem = FitStemModel(clouds[k].points);
   }
   scene.clouds = std::move(clouds);
   if (scene.fallbacks > 0) {

@@ -16,8 +16,10 @@ float Cross(const Eigen::Vector2f& o, const Eigen::Vector2f& a, const Eigen::Vec
   return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
 }
 
-// Sets the pixels whose centres lie in the convex polygon (any orientation).
-void FillConvex(BinaryMask& mask, const std::vector<Eigen::Vector2f>& polygon) {
+// Calls span(y, x0, x1) for each row of the pixels whose centres lie in the convex polygon (any
+// orientation), clipped to width x height.
+template <class Span>
+void ConvexSpans(const std::vector<Eigen::Vector2f>& polygon, int width, int height, Span&& span) {
   if (polygon.empty()) return;
   float vmin = polygon[0].y(), vmax = polygon[0].y();
   for (const auto& p : polygon) {
@@ -25,7 +27,7 @@ void FillConvex(BinaryMask& mask, const std::vector<Eigen::Vector2f>& polygon) {
     vmax = std::max(vmax, p.y());
   }
   const int y0 = std::max(0, static_cast<int>(std::ceil(vmin - kOnEdge)));
-  const int y1 = std::min(mask.height - 1, static_cast<int>(std::floor(vmax + kOnEdge)));
+  const int y1 = std::min(height - 1, static_cast<int>(std::floor(vmax + kOnEdge)));
   const std::size_t n = polygon.size();
   for (int y = y0; y <= y1; ++y) {
     const float fy = static_cast<float>(y);
@@ -47,10 +49,17 @@ void FillConvex(BinaryMask& mask, const std::vector<Eigen::Vector2f>& polygon) {
     }
     if (xl > xr) continue;
     const int x0 = std::max(0, static_cast<int>(std::ceil(xl - kOnEdge)));
-    const int x1 = std::min(mask.width - 1, static_cast<int>(std::floor(xr + kOnEdge)));
+    const int x1 = std::min(width - 1, static_cast<int>(std::floor(xr + kOnEdge)));
+    if (x0 <= x1) span(y, x0, x1);
+  }
+}
+
+// Sets the pixels whose centres lie in the convex polygon (any orientation).
+void FillConvex(BinaryMask& mask, const std::vector<Eigen::Vector2f>& polygon) {
+  ConvexSpans(polygon, mask.width, mask.height, [&](int y, int x0, int x1) {
     std::uint8_t* row = mask.pixels.data() + static_cast<std::size_t>(y) * mask.width;
     for (int x = x0; x <= x1; ++x) row[x] = 1;
-  }
+  });
 }
 
 cv::Mat AsMat(BinaryMask& mask) { return cv::Mat(mask.height, mask.width, CV_8U, mask.pixels.data()); }
@@ -108,6 +117,13 @@ std::vector<Eigen::Vector2f> ConvexHullOfSquares(const std::vector<Eigen::Vector
     corners.emplace_back(p.x() - h, p.y() + h);
   }
   return ConvexHull(std::move(corners));
+}
+
+std::vector<PixelSpan> ConvexPolygonSpans(const std::vector<Eigen::Vector2f>& polygon, int width,
+                                          int height) {
+  std::vector<PixelSpan> spans;
+  ConvexSpans(polygon, width, height, [&](int y, int x0, int x1) { spans.push_back({y, x0, x1}); });
+  return spans;
 }
 
 BinaryMask RasterizeConvexPolygon(const std::vector<Eigen::Vector2f>& polygon, int width, int height) {

@@ -249,6 +249,36 @@ TEST(LabelFrame, PullingRangeNoiseBackMakesANearPoleLessWide) {
   EXPECT_GT(IouWithTruth(b, kPole), IouWithTruth(a, kPole) + 0.01);
 }
 
+// A far pole the LiDAR saw only from the side (it passed it on a cross street): its points
+// cover the half of the camera's silhouette that faces the scanner, and the fitted stem gives
+// the other half (projection.stem_silhouette).
+World PoleScannedFromTheSide() {
+  World w;
+  w.world.AddGround();
+  const Eigen::Vector3d base(30, 0, 0);
+  w.world.AddCylinder(base, 0.15, 4.0, kFarPole);
+  for (double x : {26.0, 30.0, 34.0}) w.world.Scan({x, 9.0, 1.73}, -130, -50, 0.1, -20, 10, 0.2, 40.0, w.map);
+  w.landmarks.landmarks = {MakeLandmark(kFarPole, "pole", base, 4.0, 0.3)};
+  return w;
+}
+
+TEST(LabelFrame, APoleSeenFromTheSideGetsItsWholeSilhouette) {
+  const World w = PoleScannedFromTheSide();
+  ProjectionOptions without = Method("hull");
+  without.stem_silhouette = false;
+  const Labelled a = Label(w, without), b = Label(w, Method("hull"));
+  const BinaryMask truth = test::InstanceOf(b.truth, b.camera.width, b.camera.height, kFarPole);
+  ASSERT_GT(truth.Area(), 100);
+  const InstanceMask* half = Find(a.labels, kFarPole);
+  const InstanceMask* whole = Find(b.labels, kFarPole);
+  ASSERT_NE(half, nullptr);
+  ASSERT_NE(whole, nullptr);
+  // Measured: mask IoU 0.54 -> 0.87, box IoU 0.55 -> 0.87.
+  EXPECT_LT(IouWithTruth(a, kFarPole), 0.7);
+  EXPECT_GT(IouWithTruth(b, kFarPole), 0.85);
+  EXPECT_GT(BoxIouWithTruth(b, kFarPole), 0.85);
+}
+
 TEST(LabelFrame, AHiddenLandmarkGetsNoAnnotation) {
   // A wall between the camera and the pole, wider and taller than the pole's silhouette.
   const World w = MakeWorld({{{7.0, 0.2, 0.0}, {7.3, 2.0, 4.5}}});

@@ -14,6 +14,7 @@
 #include "landmarker/core/point_cloud.h"
 #include "landmarker/io/landmarks_json.h"
 #include "landmarker/projection/map_index.h"
+#include "landmarker/projection/stem_model.h"
 #include "landmarker/projection/thin_parts.h"
 
 #include <Eigen/Core>
@@ -28,6 +29,7 @@ struct LandmarkCloud {
   std::vector<float> footprint;         ///< per point [m]
   std::vector<Eigen::Vector3f> normal;  ///< per point, unit or zero (see MapIndex)
   ThinParts thin;                       ///< which points lie on thin parts (branches, arms)
+  std::vector<StemSection> stem;        ///< the stem's cylinder sections; empty: none fitted
   Eigen::Vector3f lo = Eigen::Vector3f::Zero();  ///< bounds [m]
   Eigen::Vector3f hi = Eigen::Vector3f::Zero();
   std::string source;                   ///< "clusters", "labels" or "cylinder"

@@ -28,6 +28,16 @@ std::vector<Eigen::Vector2f> ConvexHull(std::vector<Eigen::Vector2f> points);
 std::vector<Eigen::Vector2f> ConvexHullOfSquares(const std::vector<Eigen::Vector2f>& points,
                                                  const std::vector<float>& half_sides);
 
+/// Pixels x0..x1 (both included) of row y.
+struct PixelSpan {
+  int y, x0, x1;
+};
+
+/// The row spans of the pixels whose centres lie inside (or on) the convex polygon (any
+/// orientation), clipped to width x height.
+std::vector<PixelSpan> ConvexPolygonSpans(const std::vector<Eigen::Vector2f>& polygon, int width,
+                                          int height);
+
 /// Pixels whose centres lie inside (or on) the convex polygon, in a mask of the given size.
 BinaryMask RasterizeConvexPolygon(const std::vector<Eigen::Vector2f>& polygon, int width, int height);
 

@@ -132,6 +132,10 @@ struct ProjectionOptions {
   /// Clusters: add the map points inside the stem's cylinder (the same radius and axis) above
   /// the foot band: DoN keeps only part of a pole's points, which leaves holes in its mask.
   bool stem_fill = true;
+  /// Masks include the silhouette of the landmark's stem, a stack of cylinders fitted to its
+  /// points (projection/stem_model.h): the LiDAR often saw only the side of a pole or trunk
+  /// that faced it, and a camera elsewhere sees the far edge too.
+  bool stem_silhouette = true;
   /// Landmark points from clusters or the cylinder grow into the map points connected to them
   /// (detect's clusters miss thin low branches and the lower edge of crowns; the cylinder of a
   /// tree holds only its trunk): map points at most grow_step_m apart, at most grow_reach_m of
@@ -244,6 +248,9 @@ struct ProjectionOptions {
     v.Field("stem_fill", stem_fill,
             "clusters: add the map points inside the stem's cylinder above the foot band (DoN "
             "keeps only part of a pole)");
+    v.Field("stem_silhouette", stem_silhouette,
+            "masks include the silhouette of the stem's fitted cylinders (the LiDAR often saw "
+            "only one side of a pole or trunk)");
     v.Field("grow_reach_m", grow_reach_m,
             "landmark points from clusters or the cylinder grow into connected map points up to "
             "this far (branches, crown edges detect missed); 0 = off [m]",

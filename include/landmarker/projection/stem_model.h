@@ -1,0 +1,53 @@
+#pragma once
+// A landmark's stem (a pole, a trunk) as a stack of short cylinder sections fitted to its map
+// points, so that a camera can be given the stem's whole silhouette.
+//
+// Why: a map holds the side of a stem the LiDAR saw, from wherever it was when the stem was in
+// range. A camera far away looks at the stem from another direction, and the projected hull of
+// the seen half covers only part of its silhouette (on simulated drive 1 the far trees' masks
+// sat 0.6 px beside the truth and missed its far edge). The silhouette of the fitted cylinder
+// covers the side the LiDAR did not see.
+//
+// Method: the circle at breast height (features/stem_circle.h, which recovers centre and
+// radius from a one-sided arc; fitted with the band's lean taken out) sets the radius; slices
+// of slice_m up and down from it follow the axis (a leaning or bent trunk) by refitting only the
+// centre, on the points within the radius (plus a margin) of the axis predicted from the slice
+// before. The stem ends at a slice with too few such points, or where they are only a small
+// share of the slice (a crown, a sign board). The silhouette is added to the landmark's hull,
+// not put in its place, so a stem that ends early hides nothing.
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace landmarker {
+
+/// A cylinder (or, when the axis leans, a slanted frustum of equal radii) between two circles.
+struct StemSection {
+  Eigen::Vector3f bottom = Eigen::Vector3f::Zero();  ///< centre of the lower circle [m]
+  Eigen::Vector3f top = Eigen::Vector3f::Zero();     ///< centre of the upper circle [m]
+  float radius = 0.0f;                               ///< [m]
+};
+
+struct StemModelOptions {
+  /// Breast-height circle: it must cover at least this arc [deg], be at most this wide [m] and
+  /// fit its inliers to this RMS [m] (as detect.stem_* for the landmark's position).
+  double min_arc_deg = 90.0;
+  double max_diameter_m = 0.6;
+  double max_rms_m = 0.03;
+  /// Height of the slices that follow the axis [m].
+  double slice_m = 0.5;
+  /// Points within radius + margin_m of the axis are the stem's [m].
+  double margin_m = 0.05;
+  /// A slice with fewer stem points, or with a smaller share of its points on the stem (a
+  /// crown, a sign board), ends the stem [count], [-].
+  int min_slice_points = 3;
+  double min_stem_share = 0.5;
+};
+
+/// Sections from the lowest to the highest stem point; empty when the landmark has no stem
+/// that a circle fits (a bush, a wall, too few points).
+std::vector<StemSection> FitStemModel(const std::vector<Eigen::Vector3f>& points,
+                                      const StemModelOptions& options = {});
+
+}  // namespace landmarker
