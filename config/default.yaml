@@ -390,7 +390,8 @@ sim:
 # labelling ('label'): map landmarks to instance masks in each camera image. A depth buffer
 # of the whole map (point splats sized by footprint and surface angle, gaps between scan
 # lines filled) decides what is visible. If landmarks bleed through walls or cars, raise
-# splat_scale or hole_fill_px; if thin poles behind things lose pixels, lower splat_scale.
+# splat_scale or hole_fill_px; if thin poles behind or between things lose pixels, lower
+# splat_scale or hole_fill_px.
 # depth_tolerance_* decide how far behind the nearest surface a point may be and still
 # count as visible. mask_method hull follows the outline of all the landmark's points (best
 # when the map saw it well), points only its visible points; thin tilted parts (branches,
@@ -422,7 +423,7 @@ projection:
   # largest splat side [px]
   max_splat_px: 24
   # fill depth-buffer gaps enclosed by nearer pixels within this distance on both sides (gaps between scan lines); 0 = off [px]
-  hole_fill_px: 6
+  hole_fill_px: 3
   # occlusion: a point is hidden when something is nearer by more than max(depth_tolerance_m, depth_tolerance_rel * depth) [m]
   depth_tolerance_m: 0.4
   # occlusion: relative depth tolerance (see depth_tolerance_m) [-]

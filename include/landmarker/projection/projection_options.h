@@ -15,7 +15,8 @@ struct ProjectionOptions {
       "labelling ('label'): map landmarks to instance masks in each camera image. A depth buffer\n"
       "of the whole map (point splats sized by footprint and surface angle, gaps between scan\n"
       "lines filled) decides what is visible. If landmarks bleed through walls or cars, raise\n"
-      "splat_scale or hole_fill_px; if thin poles behind things lose pixels, lower splat_scale.\n"
+      "splat_scale or hole_fill_px; if thin poles behind or between things lose pixels, lower\n"
+      "splat_scale or hole_fill_px.\n"
       "depth_tolerance_* decide how far behind the nearest surface a point may be and still\n"
       "count as visible. mask_method hull follows the outline of all the landmark's points (best\n"
       "when the map saw it well), points only its visible points; thin tilted parts (branches,\n"
@@ -47,8 +48,13 @@ struct ProjectionOptions {
   int max_splat_px = 24;
   /// Depth-buffer hole filling: a pixel with something nearer within this many pixels both above
   /// and below it (or left and right) takes the farther of the two: it is a gap between scan
-  /// lines, not a view through the surface. 0 = off [px].
-  int hole_fill_px = 6;
+  /// lines, not a view through the surface. 0 = off [px]. 3 bridges gaps of up to 6 px (scan
+  /// lines are 5-7 px apart in the image); 6 also filled the view of a far pole between two
+  /// trunks 6-12 px apart (simulated drive 1's far forest), which hid it: observed-part mask /
+  /// box IoU with ground-truth landmarks 0.811 / 0.890 -> 0.824 / 0.896 (seed 1), 0.828 /
+  /// 0.876 -> 0.829 / 0.877 (seed 2); 0 lets landmarks show through scan-line gaps (seed 1 box
+  /// 0.862).
+  int hole_fill_px = 3;
   /// A landmark point is hidden when the depth buffer holds something nearer by more than
   /// max(depth_tolerance_m, depth_tolerance_rel * depth) [m], [-].
   double depth_tolerance_m = 0.4;
