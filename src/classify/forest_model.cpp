@@ -35,6 +35,24 @@ void WriteSeq(cv::FileStorage& fs, const std::string& key, const std::vector<T>&
   fs << "]";
 }
 
+// FileStorage refuses to write a string longer than 4096 characters (after escaping), and the
+// effective config is longer than that: long strings are stored as a list of pieces.
+constexpr std::size_t kStringPiece = 1000;
+
+void WriteLongString(cv::FileStorage& fs, const std::string& key, const std::string& value) {
+  fs << key << "[";
+  for (std::size_t at = 0; at < value.size(); at += kStringPiece) fs << value.substr(at, kStringPiece);
+  fs << "]";
+}
+
+// A list of pieces, or one string (models written before the pieces).
+std::string ReadLongString(const cv::FileNode& node) {
+  if (!node.isSeq()) return node.empty() ? std::string() : static_cast<std::string>(node);
+  std::string out;
+  for (auto it = node.begin(); it != node.end(); ++it) out += static_cast<std::string>(*it);
+  return out;
+}
+
 std::vector<std::string> ReadStrings(const cv::FileNode& node) {
   std::vector<std::string> out;
   for (auto it = node.begin(); it != node.end(); ++it) out.push_back(static_cast<std::string>(*it));
@@ -71,7 +89,7 @@ void Write(cv::FileStorage& fs, const ForestModel::Impl& m) {
   WriteSeq(fs, "sources", t.sources);
   fs << "cv_folds" << t.cv_folds << "cv_accuracy" << t.cv_accuracy;
   WriteSeq(fs, "cv_f1", t.cv_f1);
-  fs << "config" << t.config_yaml;
+  WriteLongString(fs, "config", t.config_yaml);
   fs << "}";
   fs << "forest" << "{";
   m.forest->write(fs);
@@ -148,7 +166,7 @@ ForestModel LoadForestModel(const fs::path& path) {
       m.training.cv_folds = static_cast<int>(to["cv_folds"]);
       m.training.cv_accuracy = static_cast<double>(to["cv_accuracy"]);
       m.training.cv_f1 = ReadNumbers<double>(to["cv_f1"]);
-      m.training.config_yaml = static_cast<std::string>(to["config"]);
+      m.training.config_yaml = ReadLongString(to["config"]);
     }
     const cv::FileNode forest = fs["forest"];
     if (forest.empty()) throw InputError(path.string(), "model has no 'forest' node");

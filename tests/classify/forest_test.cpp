@@ -169,6 +169,23 @@ TEST_F(SyntheticForest, ClassifyObjectsMatchesFeaturesAndGuardsDegenerateObjects
   EXPECT_EQ(alone[0].per_class, scores[0].per_class);
 }
 
+TEST_F(SyntheticForest, AConfigLongerThanFileStoragesStringLimitIsKept) {
+  // FileStorage refuses strings over 4096 characters; the effective config is longer (adding
+  // two projection options once made every 'train' fail to write its model).
+  ForestModel model = TrainForest(*set_, FastFeatures(), SmallForest());
+  std::string config;
+  for (int i = 0; config.size() < 9000; ++i) config += "section:\n  key_" + std::to_string(i) + ": \"a \\\"b\\\" c\"\n";
+  model.training_info().config_yaml = config;
+  const auto dir = test::ScratchDir();
+  SaveForestModel(model, dir / "model.yml");
+  EXPECT_EQ(LoadForestModel(dir / "model.yml").training_info().config_yaml, config);
+  // The shipped model was written before the pieces, with the config as one string.
+  const std::string shipped =
+      LoadForestModel(test::SourceDir() / "config" / "models" / "default.yml.gz").training_info().config_yaml;
+  EXPECT_EQ(shipped.rfind("io:\n", 0), 0u);
+  EXPECT_NE(shipped.find("\nprojection:\n"), std::string::npos);
+}
+
 TEST_F(SyntheticForest, ModelOfAnotherFeatureLayoutIsRefusedNamingTheFile) {
   const ForestModel model = TrainForest(*set_, FastFeatures(), SmallForest());
   const auto dir = test::ScratchDir();
