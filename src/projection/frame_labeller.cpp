@@ -151,11 +151,12 @@ void DrawThinParts(LandmarkFrame& lf, const ThinParts& parts, const Eigen::Vecto
 struct Silhouette {
   std::vector<Eigen::Vector2f> polygon;
   float depth = kNoDepth;
+  float diameter_px = 0.0f;  // the stem's width at its nearest circle point
 };
 
 constexpr int kCirclePoints = 16;
 
-// A section with a circle point outside the view is left out.
+// One per section; a section with a circle point outside the view gets an empty polygon.
 std::vector<Silhouette> StemSilhouettes(const std::vector<StemSection>& stem, const CameraView& view) {
   std::vector<Silhouette> out;
   std::vector<Eigen::Vector2f> uv;
@@ -173,7 +174,9 @@ std::vector<Silhouette> StemSilhouettes(const std::vector<StemSection>& stem, co
       uv.emplace_back(p.u, p.v);
       depth = std::min(depth, p.depth);
     }
-    if (uv.size() == 2 * kCirclePoints) out.push_back({ConvexHull(uv), depth});
+    out.push_back(uv.size() == 2 * kCirclePoints
+                      ? Silhouette{ConvexHull(uv), depth, 2.0f * s.radius * view.focal() / depth}
+                      : Silhouette{});
   }
   return out;
 }
@@ -283,9 +286,21 @@ void ProcessLandmark(LandmarkFrame& lf, const LandmarkCloud& cloud, const Camera
   const auto square_half = [&](std::size_t i) {
     return 0.5f * extent * focal * lf.footprint[i] / lf.points[i].depth;
   };
+  // Points on a section whose silhouette is drawn wide enough are left to it: their noise is
+  // not hulled. Narrower silhouettes are within a pixel of the fit's error, and the hull of the
+  // points there is the better outline. The end sections stay hulled as well: the hull reaches
+  // a little beyond the last points (squares, top rise), the cylinder's ends do not.
+  const auto on_drawn_stem = [&](std::uint32_t c) {
+    if (cloud.stem_section.size() != cloud.points.size()) return false;
+    const int k = cloud.stem_section[c];
+    if (k <= 0 || k + 1 >= static_cast<int>(stem.size())) return false;
+    const Silhouette& s = stem[static_cast<std::size_t>(k)];
+    return !s.polygon.empty() && s.diameter_px >= o.stem_points_min_px;
+  };
   for (std::size_t i = 0; i < lf.points.size(); ++i) {
     if (!hull && !lf.visible[i]) continue;
     if (split && thin[lf.cloud_index[i]]) continue;
+    if (hull && on_drawn_stem(lf.cloud_index[i])) continue;
     uv.push_back(Eigen::Vector2f(lf.points[i].u, lf.points[i].v) - origin);
     half.push_back(square_half(i));
   }
@@ -304,6 +319,7 @@ void ProcessLandmark(LandmarkFrame& lf, const LandmarkCloud& cloud, const Camera
   // The stem's silhouette, at the depth of the stem's front where the landmark has no depth of
   // its own (the side the LiDAR did not see), so that a landmark in front of it keeps its pixels.
   for (Silhouette& s : stem) {
+    if (s.polygon.empty()) continue;
     for (auto& q : s.polygon) q -= origin;
     for (const PixelSpan& span : ConvexPolygonSpans(s.polygon, lf.roi.w, lf.roi.h)) {
       const std::size_t row = static_cast<std::size_t>(span.y) * lf.roi.w;

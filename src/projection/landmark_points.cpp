@@ -317,7 +317,12 @@ LandmarkScene BuildLandmarkScene(const LandmarkSet& set, const PointCloud& map,
       clouds[k].points = SmoothSurfaceNoise(clouds[k].points, noise).points;
       FinishBounds(clouds[k]);
     }
-    if (options.stem_silhouette) clouds[k].stem = FitStemModel(clouds[k].points);
+    if (options.stem_silhouette) {
+      clouds[k].stem = FitStemModel(clouds[k].points);
+      if (options.stem_points_margin_m >= 0.0 && !clouds[k].stem.empty()) {
+        clouds[k].stem_section = StemSectionOf(clouds[k].stem, clouds[k].points, options.stem_points_margin_m);
+      }
+    }
   }
   scene.clouds = std::move(clouds);
   if (scene.fallbacks > 0) {

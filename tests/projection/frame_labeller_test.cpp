@@ -198,6 +198,17 @@ TEST(LabelFrame, HullMasksReachHalfALineSpacingAboveTheTopScanLine) {
   EXPECT_GE(IouWithTruth(b, kFarPole), IouWithTruth(a, kFarPole));
 }
 
+// Our pixels outside the true pole.
+int PixelsOutsideTruth(const Labelled& l, const InstanceMask& m) {
+  const BinaryMask truth = test::InstanceOf(l.truth, l.camera.width, l.camera.height, kPole);
+  const BinaryMask full = m.FullMask(l.camera.width, l.camera.height);
+  int n = 0;
+  for (int y = 0; y < l.camera.height; ++y) {
+    for (int x = 0; x < l.camera.width; ++x) n += full.at(x, y) && !truth.at(x, y) ? 1 : 0;
+  }
+  return n;
+}
+
 // A near pole (27 cm thick, 10 m from the camera) mapped by 12 sweeps from six places along
 // the road, every return with 2 cm range noise: the outermost samples of each patch lie
 // outside the true surface, as in a map accumulated from a drive.
@@ -228,25 +239,44 @@ TEST(LabelFrame, PullingRangeNoiseBackMakesANearPoleLessWide) {
   const World w = NoisyNearPole();
   ProjectionOptions raw;
   raw.surface_noise_radius_m = 0.0;
-  ProjectionOptions smoothed;
+  raw.stem_points_margin_m = -1.0;  // the stem's silhouette would hide the noise as well
+  ProjectionOptions smoothed = raw;
   smoothed.surface_noise_radius_m = 0.1;
   const Labelled a = Label(w, raw), b = Label(w, smoothed);
   const InstanceMask* pa = Find(a.labels, kPole);
   const InstanceMask* pb = Find(b.labels, kPole);
   ASSERT_NE(pa, nullptr);
   ASSERT_NE(pb, nullptr);
-  const BinaryMask truth = test::InstanceOf(a.truth, a.camera.width, a.camera.height, kPole);
-  const auto extra = [&](const InstanceMask& m) {  // our pixels outside the true pole
-    const BinaryMask full = m.FullMask(a.camera.width, a.camera.height);
-    int n = 0;
-    for (int y = 0; y < a.camera.height; ++y) {
-      for (int x = 0; x < a.camera.width; ++x) n += full.at(x, y) && !truth.at(x, y) ? 1 : 0;
-    }
-    return n;
-  };
   // Measured: 96 -> 0 pixels outside the pole, mask IoU 0.784 -> 0.810 (its top is not seen).
-  EXPECT_LT(extra(*pb), extra(*pa) / 2);
+  EXPECT_LT(PixelsOutsideTruth(a, *pb), PixelsOutsideTruth(a, *pa) / 2);
   EXPECT_GT(IouWithTruth(b, kPole), IouWithTruth(a, kPole) + 0.01);
+}
+
+TEST(LabelFrame, ANearStemIsDrawnByItsSilhouetteNotByItsRangeNoise) {
+  const World w = NoisyNearPole();
+  ProjectionOptions hulled;
+  hulled.stem_points_margin_m = -1.0;
+  const Labelled a = Label(w, hulled), b = Label(w, ProjectionOptions{});
+  const InstanceMask* pa = Find(a.labels, kPole);
+  const InstanceMask* pb = Find(b.labels, kPole);
+  ASSERT_NE(pa, nullptr);
+  ASSERT_NE(pb, nullptr);
+  // Measured: 96 -> 0 pixels beside the pole. Its mask IoU goes 0.837 -> 0.822: the radius
+  // fitted to points with 2 cm of range noise is a few mm short, which costs half a pixel per
+  // row here, about what the noise added (on the simulated drives, whose stems are seen from
+  // further and from fewer sides, the near stems gain: README, labelling).
+  EXPECT_GT(PixelsOutsideTruth(a, *pa), 50);
+  EXPECT_LT(PixelsOutsideTruth(b, *pb), PixelsOutsideTruth(a, *pa) / 4);
+  EXPECT_GT(IouWithTruth(b, kPole), IouWithTruth(a, kPole) - 0.03);
+  EXPECT_EQ(pb->box.y, pa->box.y);  // the end sections stay hulled: no row is lost
+  EXPECT_EQ(pb->box.h, pa->box.h);
+  // A threshold wider than the pole's silhouette leaves it to the hull again.
+  ProjectionOptions narrow_only;
+  narrow_only.stem_points_min_px = 1000.0;
+  const Labelled c = Label(w, narrow_only);
+  const InstanceMask* pc = Find(c.labels, kPole);
+  ASSERT_NE(pc, nullptr);
+  EXPECT_EQ(pc->area, pa->area);
 }
 
 // A far pole the LiDAR saw only from the side (it passed it on a cross street): its points
@@ -419,7 +449,10 @@ struct ThinComparison {
 ThinComparison CompareThinParts(const World& w) {
   const Eigen::Isometry3d cam_from_map = test::ForwardCamera({2, 0, 1.65});
   ThinComparison c;
-  const ProjectionOptions with = Method("hull");
+  // The trunk is hulled with the rest (as in a far view): the stem's silhouette would take
+  // over the trunk's points, and with them the wedges these tests are about.
+  ProjectionOptions with = Method("hull");
+  with.stem_points_margin_m = -1.0;
   ProjectionOptions without = with;
   without.thin_part_radius_m = 0.0;
   const MapIndex index = BuildMapIndex(w.map, with);

@@ -110,5 +110,20 @@ TEST(StemModel, NonFinitePointsAreIgnored) {
   }
 }
 
+TEST(StemModel, PointsOnTheStemAreFoundWithTheirSection) {
+  const std::vector<StemSection> stem = {{{0, 0, 0}, {0, 0, 1}, 0.2f}, {{0, 0, 1}, {0.1f, 0, 2}, 0.2f}};
+  const std::vector<Eigen::Vector3f> points = {
+      {0.2f, 0, 0.5f},    // on the surface of the first
+      {0.26f, 0, 0.5f},   // within the margin
+      {0.3f, 0, 0.5f},    // beyond it (a branch)
+      {0.3f, 0, 1.9f},    // on the second, whose axis has moved to x = 0.09 there
+      {-0.2f, 0, 1.9f},   // left of the moved axis by 0.29
+      {0, 0, 2.5f},       // above the stem (the crown)
+      {0, 0, -0.1f},      // below it
+      {std::numeric_limits<float>::quiet_NaN(), 0, 0.5f}};
+  EXPECT_EQ(StemSectionOf(stem, points, 0.07), (std::vector<int>{0, 0, -1, 1, -1, -1, -1, -1}));
+  EXPECT_EQ(StemSectionOf({}, points, 0.07), std::vector<int>(points.size(), -1));
+}
+
 }  // namespace
 }  // namespace landmarker

@@ -7,6 +7,7 @@
 //                    [--thin-part-radius M]  (projection.thin_part_radius_m; 0 = no thin parts)
 //                    [--top-extension F] [--point-extent F]  (projection.top_extension, point_extent)
 //                    [--stem-silhouette 0|1]  (projection.stem_silhouette)
+//                    [--stem-points-margin M]  (projection.stem_points_margin_m; < 0 = off)
 #include "landmarker/export/polygon.h"
 #include "landmarker/export/rle.h"
 #include "landmarker/projection/frame_labeller.h"
@@ -144,6 +145,7 @@ int main(int argc, char** argv) {
     if (!std::strcmp(argv[i], "--top-extension")) options.top_extension = std::atof(argv[i + 1]);
     if (!std::strcmp(argv[i], "--point-extent")) options.point_extent = std::atof(argv[i + 1]);
     if (!std::strcmp(argv[i], "--stem-silhouette")) options.stem_silhouette = std::atoi(argv[i + 1]) != 0;
+    if (!std::strcmp(argv[i], "--stem-points-margin")) options.stem_points_margin_m = std::atof(argv[i + 1]);
   }
   const double length = 400.0;
   auto t = std::chrono::steady_clock::now();

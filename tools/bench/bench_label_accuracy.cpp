@@ -393,6 +393,7 @@ int main(int argc, char** argv) {
         struct Tally {
           int matched = 0;
           double iou = 0;
+          double box_iou = 0;
           std::map<int, int> truth_ids;
         };
         std::map<int, Tally> tally;
@@ -400,14 +401,16 @@ int main(int argc, char** argv) {
           Tally& t = tally[p.id];
           ++t.matched;
           t.iou += p.mask_iou;
+          t.box_iou += p.box_iou;
           ++t.truth_ids[p.truth_id];
         }
         for (const auto& [id, count] : annotations_of) {
           const Tally& t = tally[id];
           std::string matched_ids;
           for (const auto& [truth_id, n] : t.truth_ids) matched_ids += fmt::format(" {}x{}", truth_id, n);
-          std::printf("  landmark %d: %d annotations, %d matched (mask IoU %.3f), %d unmatched; truth%s\n",
-                      id, count, t.matched, t.matched ? t.iou / t.matched : 0.0, count - t.matched,
+          std::printf("  landmark %d: %d annotations, %d matched (mask IoU %.3f, box IoU %.3f), %d unmatched; truth%s\n",
+                      id, count, t.matched, t.matched ? t.iou / t.matched : 0.0,
+                      t.matched ? t.box_iou / t.matched : 0.0, count - t.matched,
                       matched_ids.empty() ? " none" : matched_ids.c_str());
         }
       }

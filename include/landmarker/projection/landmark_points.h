@@ -30,6 +30,7 @@ struct LandmarkCloud {
   std::vector<Eigen::Vector3f> normal;  ///< per point, unit or zero (see MapIndex)
   ThinParts thin;                       ///< which points lie on thin parts (branches, arms)
   std::vector<StemSection> stem;        ///< the stem's cylinder sections; empty: none fitted
+  std::vector<int> stem_section;        ///< per point, the section it lies on; -1 (or empty): none
   Eigen::Vector3f lo = Eigen::Vector3f::Zero();  ///< bounds [m]
   Eigen::Vector3f hi = Eigen::Vector3f::Zero();
   std::string source;                   ///< "clusters", "labels" or "cylinder"

@@ -142,6 +142,15 @@ struct ProjectionOptions {
   /// points (projection/stem_model.h): the LiDAR often saw only the side of a pole or trunk
   /// that faced it, and a camera elsewhere sees the far edge too.
   bool stem_silhouette = true;
+  /// Hull masks: landmark points within the stem's radius plus this of its axis are drawn by
+  /// the stem's silhouette alone, not hulled with the rest. A map of many sweeps holds range
+  /// noise along the LiDAR's rays; at the edge of the stem the LiDAR saw, those rays graze it,
+  /// and a camera elsewhere sees the noise beside the stem, which widened every mask of a near
+  /// stem. Negative = hull them as well [m].
+  double stem_points_margin_m = 0.05;
+  /// ... only where the stem's silhouette is at least this wide: the fitted radius is good to
+  /// 1-2 cm, a pixel or more of a far stem [px].
+  double stem_points_min_px = 10.0;
   /// Landmark points from clusters or the cylinder grow into the map points connected to them
   /// (detect's clusters miss thin low branches and the lower edge of crowns; the cylinder of a
   /// tree holds only its trunk): map points at most grow_step_m apart, at most grow_reach_m of
@@ -257,6 +266,15 @@ struct ProjectionOptions {
     v.Field("stem_silhouette", stem_silhouette,
             "masks include the silhouette of the stem's fitted cylinders (the LiDAR often saw "
             "only one side of a pole or trunk)");
+    v.Field("stem_points_margin_m", stem_points_margin_m,
+            "hull masks: points within the stem's radius plus this of its axis are drawn by the "
+            "stem's silhouette only, not hulled (their range noise widened masks); negative = "
+            "hull them too [m]",
+            Bounds{-1.0, 1.0});
+    v.Field("stem_points_min_px", stem_points_min_px,
+            "... only where the stem's silhouette is at least this wide (the fitted radius is "
+            "good to 1-2 cm, a pixel or more of a far stem) [px]",
+            Bounds{0.0, 1e4});
     v.Field("grow_reach_m", grow_reach_m,
             "landmark points from clusters or the cylinder grow into connected map points up to "
             "this far (branches, crown edges detect missed); 0 = off [m]",

@@ -14,7 +14,8 @@
 // centre, on the points within the radius (plus a margin) of the axis predicted from the slice
 // before. The stem ends at a slice with too few such points, or where they are only a small
 // share of the slice (a crown, a sign board). The silhouette is added to the landmark's hull,
-// not put in its place, so a stem that ends early hides nothing.
+// not put in its place, so a stem that ends early hides nothing; only where it is wide in the
+// image do the points on it (StemSectionOf) leave the hull to it (projection.stem_points_*).
 
 #include <Eigen/Core>
 
@@ -49,5 +50,11 @@ struct StemModelOptions {
 /// that a circle fits (a bush, a wall, too few points).
 std::vector<StemSection> FitStemModel(const std::vector<Eigen::Vector3f>& points,
                                       const StemModelOptions& options = {});
+
+/// Per point, the index of the section whose cylinder, widened by margin_m, holds it; -1 for
+/// points off the stem (a crown, branches, a sign) and for points outside every section's
+/// height.
+std::vector<int> StemSectionOf(const std::vector<StemSection>& stem,
+                               const std::vector<Eigen::Vector3f>& points, double margin_m);
 
 }  // namespace landmarker
