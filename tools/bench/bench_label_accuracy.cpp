@@ -18,8 +18,10 @@
 // offsets, missed/extra pixels split into lateral ones and ones above/below our mask, and the
 // 1-D box IoU in x and y.
 // --by-landmark 1 lists, per landmark of ours, its annotations, how many matched a true
-// instance (observed part), their mean mask IoU and the true landmarks they matched: with
-// detected landmarks and --match iou it tells false detections from poor masks.
+// instance (observed part), their mean mask and box IoU and the true landmarks they matched,
+// then each unmatched annotation with the true ids under its pixels, and how many of those lie
+// mostly on one true landmark: with detected landmarks and --match iou (IoU >= 0.5) it tells
+// false detections from poor masks.
 //        bench_label_accuracy --labelled-map DRIVE OUT.pcd
 // The second form accumulates the drive's scans with their per-point labels (SemanticKITTI,
 // landmark id in the high 16 bits) into a map (first point per 5 cm voxel), so that labelling
@@ -44,6 +46,7 @@
 #include <cstring>
 #include <map>
 #include <optional>
+#include <set>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -231,6 +234,7 @@ int main(int argc, char** argv) {
   int dump_landmark = -1;  // --dump-landmark: dump only this landmark's truth and masks
   bool show_edges = false;
   bool by_landmark = false;
+  int unmatched_seen = 0, unmatched_on_truth = 0;  // --by-landmark: ours without a match
   const std::vector<int> edge_bins = {0, 200, 800, 1 << 30};
   std::vector<EdgeStats> edge_stats(edge_bins.size() - 1);
   for (int i = 1; i + 1 < argc; i += 2) {
@@ -334,8 +338,41 @@ int main(int argc, char** argv) {
             if (!occupancy->Near(hit_map - occupancy->origin())) ignore[p] = 1;
           }
         }
-        cam_observed.Add(EvaluateInstances(ours, truth, w, h, observed_ids, ignore, options, &observed_pairs));
+        const std::size_t pairs_before = observed_pairs.size();
+        const MaskEvalTotals frame_totals =
+            EvaluateInstances(ours, truth, w, h, observed_ids, ignore, options, &observed_pairs);
+        cam_observed.Add(frame_totals);
         for (const auto& e : ours) ++annotations_of[e.id];
+        if (by_landmark && frame_totals.ours_unmatched > 0) {
+          // Which of ours went unmatched, with the truth ids under them.
+          std::set<int> matched;
+          for (std::size_t k = pairs_before; k < observed_pairs.size(); ++k) matched.insert(observed_pairs[k].id);
+          for (const auto& e : ours) {
+            if (matched.count(e.id)) continue;
+            std::map<int, int> under;
+            int own = 0;
+            for (int y = 0; y < e.box.h; ++y) {
+              for (int x = 0; x < e.box.w; ++x) {
+                if (!e.mask.at(x, y)) continue;
+                const std::size_t p = static_cast<std::size_t>(e.box.y + y) * w + (e.box.x + x);
+                if (ignore[p]) continue;
+                ++own;
+                ++under[truth[p]];
+              }
+            }
+            if (own == 0) continue;
+            std::string ids;
+            int most = 0;
+            for (const auto& [id, n] : under) {
+              ids += fmt::format(" {}:{}", id, n);
+              if (id != 0) most = std::max(most, n);
+            }
+            ++unmatched_seen;
+            if (2 * most >= own) ++unmatched_on_truth;
+            std::printf("  unmatched: %s %d landmark %d, %d px outside the ignore mask; truth ids under it%s\n",
+                        camera.c_str(), im.frame, e.id, own, ids.c_str());
+          }
+        }
         pair_where.resize(observed_pairs.size(), fmt::format("{} {}", camera, im.frame));
         if (show_edges) AddEdges(ours, truth, ignore, w, h, edge_stats, edge_bins);
         if (!dump_dir.empty()) {
@@ -413,6 +450,10 @@ int main(int argc, char** argv) {
                       t.matched ? t.box_iou / t.matched : 0.0, count - t.matched,
                       matched_ids.empty() ? " none" : matched_ids.c_str());
         }
+      }
+      if (by_landmark) {
+        std::printf("  unmatched annotations with at least half their pixels on one true landmark: %d of %d\n",
+                    unmatched_on_truth, unmatched_seen);
       }
       std::vector<std::size_t> order(observed_pairs.size());
       for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
