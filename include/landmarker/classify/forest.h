@@ -6,8 +6,9 @@
 // Model file: one OpenCV FileStorage YAML file (`.yml`, or `.yml.gz` compressed; both readable
 // with cv::FileStorage) holding `format`, `feature_layout`, `class_names`, `feature_options`
 // (the ESF settings the features must be computed with), `forest_options`, `training` (sample
-// counts, sources, cross-validation figures, the effective configuration) and `forest` (the
-// RTrees node as cv::ml::RTrees::write produces it).
+// counts, sources, cross-validation figures, the effective configuration as a list of string
+// pieces, since FileStorage writes no string over 4096 characters; older models hold it as one
+// string) and `forest` (the RTrees node as cv::ml::RTrees::write produces it).
 
 #include "landmarker/config/fields.h"
 #include "landmarker/core/point_cloud.h"
