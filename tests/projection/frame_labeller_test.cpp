@@ -261,14 +261,14 @@ TEST(LabelFrame, ANearStemIsDrawnByItsSilhouetteNotByItsRangeNoise) {
   const InstanceMask* pb = Find(b.labels, kPole);
   ASSERT_NE(pa, nullptr);
   ASSERT_NE(pb, nullptr);
-  // Measured: 96 -> 0 pixels beside the pole. Its mask IoU goes 0.837 -> 0.822: the radius
-  // fitted to points with 2 cm of range noise is a few mm short, which costs half a pixel per
-  // row here, about what the noise added (on the simulated drives, whose stems are seen from
-  // further and from fewer sides, the near stems gain: README, labelling).
+  // Measured: 96 -> 0 pixels beside the pole. Its mask IoU goes 0.837 -> 0.822: the mask is
+  // half a pixel per row narrower than the pole (6 mm at 10 m that the circle fitted to points
+  // with 2 cm of range noise lacks), about what the noise added. On the simulated drives the
+  // near stems gain (README, labelling).
   EXPECT_GT(PixelsOutsideTruth(a, *pa), 50);
   EXPECT_LT(PixelsOutsideTruth(b, *pb), PixelsOutsideTruth(a, *pa) / 4);
   EXPECT_GT(IouWithTruth(b, kPole), IouWithTruth(a, kPole) - 0.03);
-  EXPECT_EQ(pb->box.y, pa->box.y);  // the end sections stay hulled: no row is lost
+  EXPECT_EQ(pb->box.y, pa->box.y);  // the pole keeps its rows
   EXPECT_EQ(pb->box.h, pa->box.h);
   // A threshold wider than the pole's silhouette leaves it to the hull again.
   ProjectionOptions narrow_only;
