@@ -13,7 +13,8 @@
 //                             [--reach 0.15] [--seed 1] [--dump DIR] [--dump-landmark ID]
 //                             [--worst N] [--edges 1] [--by-landmark 1]
 // --dump DIR writes one diagnostic image per frame (observed truth green, ignored truth grey,
-// ours red); --dump-landmark ID restricts it to one landmark.
+// ours red); --dump-landmark ID restricts it to one landmark and marks that landmark's map points
+// blue (a labelled --map: what a mask can be made from).
 // --edges 1 adds, per size bin of the observed truth, where matched masks differ: signed edge
 // offsets, missed/extra pixels split into lateral ones and ones above/below our mask, and the
 // 1-D box IoU in x and y.
@@ -264,12 +265,14 @@ int main(int argc, char** argv) {
     std::optional<sim::SimScene> scene;
     std::optional<MapOccupancy> occupancy;
     std::optional<Drive> drive;
+    PointCloud labelled_map;
     Eigen::Isometry3d world_from_map = Eigen::Isometry3d::Identity();
     if (!map_path.empty()) {
       scene.emplace(sim::GenerateScene(sim::LoadSceneOptions(sim_dir / "ground_truth" / "scene.yaml"),
                                        static_cast<std::uint64_t>(seed)));
       scene->BuildIndex();
-      occupancy.emplace(ReadCloud(map_path), reach);
+      labelled_map = ReadCloud(map_path);
+      occupancy.emplace(labelled_map, reach);
       world_from_map = sim::MapFromWorld(scene->origin, *truth_landmarks.origin).inverse();
       for (const auto& date : fs::directory_iterator(sim_dir)) {
         if (!date.is_directory() || date.path().filename() == "ground_truth") continue;
@@ -393,6 +396,17 @@ int main(int argc, char** argv) {
               for (int x = 0; x < e.box.w; ++x) {
                 if (e.mask.at(x, y)) img.at<cv::Vec3b>(e.box.y + y, e.box.x + x)[2] = 255;
               }
+            }
+          }
+          if (dump_landmark >= 0 && labelled_map.has_label()) {
+            // The landmark's own map points, as blue dots (they show what a mask can be made from).
+            for (std::size_t i = 0; i < labelled_map.size(); ++i) {
+              if (static_cast<int>(labelled_map.label[i] >> 16) != dump_landmark) continue;
+              const Eigen::Vector3d pc = *cam_from_map * (labelled_map.points[i].cast<double>() + labelled_map.origin);
+              if (pc.z() <= 0.1) continue;
+              const Eigen::Vector3d uv = stream->model.K * (pc / pc.z());
+              const int u = static_cast<int>(std::lround(uv.x())), v = static_cast<int>(std::lround(uv.y()));
+              if (u >= 0 && v >= 0 && u < w && v < h) img.at<cv::Vec3b>(v, u)[0] = 255;
             }
           }
           fs::create_directories(dump_dir);
