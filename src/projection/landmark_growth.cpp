@@ -1,6 +1,7 @@
 #include "landmark_growth.h"
 
 #include "landmarker/core/cell_key.h"
+#include "landmarker/projection/stem_model.h"
 
 #include <algorithm>
 #include <cmath>
@@ -47,6 +48,41 @@ std::optional<float> GroundAround(const MapIndex& index, const Eigen::Vector3d& 
   return *nth;
 }
 
+// Points on the surface of the landmark's fitted stem, no further apart than half a step, as
+// extra starting points of the growth: the LiDAR sees one side of a trunk, and a branch that
+// leaves it on the other side starts a trunk's width away from every point seen.
+std::vector<Eigen::Vector3f> StemSurfaceSeeds(const std::vector<StemSection>& stem, float step) {
+  std::vector<Eigen::Vector3f> seeds;
+  const float spacing = 0.5f * step;
+  for (const StemSection& s : stem) {
+    const int around = std::max(6, static_cast<int>(std::ceil(2.0 * M_PI * s.radius / spacing)));
+    const int along = std::max(1, static_cast<int>(std::ceil((s.top - s.bottom).norm() / spacing)));
+    for (int j = 0; j <= along; ++j) {
+      const Eigen::Vector3f centre = s.bottom + (s.top - s.bottom) * (static_cast<float>(j) / along);
+      for (int i = 0; i < around; ++i) {
+        const double a = 2.0 * M_PI * i / around;
+        seeds.push_back(centre + Eigen::Vector3f(static_cast<float>(s.radius * std::cos(a)),
+                                                 static_cast<float>(s.radius * std::sin(a)), 0.0f));
+      }
+    }
+  }
+  return seeds;
+}
+
+// Within kStemClearance radii of the stem's surface. The map index calls many voxels there
+// planar: a trunk's seen side is flat at that size, and so is a trunk's edge with a branch
+// leaving it (two lines span a plane). Relative to the radius, so that a thin pole does not
+// reach the tree 0.6 m beside it (with a clearance of 0.4 m, and those points taken, seed 1's
+// lamp post GT 13 did: box IoU 0.61 -> 0.50).
+constexpr double kStemClearance = 2.0;
+
+bool NearStem(const std::vector<StemSection>& stem, const Eigen::Vector3f& p) {
+  for (const StemSection& s : stem) {
+    if (const auto d = StemAxisDistance(s, p)) return *d <= (1.0 + kStemClearance) * s.radius;
+  }
+  return false;
+}
+
 // The map points (indices into index.points) one landmark grows into.
 std::vector<std::uint32_t> GrowOne(const LandmarkCloud& cloud, const Landmark& landmark,
                                    const MapIndex& index,
@@ -59,15 +95,22 @@ std::vector<std::uint32_t> GrowOne(const LandmarkCloud& cloud, const Landmark& l
   float floor_z = static_cast<float>(landmark.base.z());
   if (const auto ground = GroundAround(index, landmark.base)) floor_z = std::min(floor_z, *ground);
   const float zmin = floor_z + static_cast<float>(o.min_height_m);
+  const std::vector<StemSection> stem = o.from_stem ? FitStemModel(cloud.points) : std::vector<StemSection>{};
 
   // Candidates in cubes of one step, each cube's points in index order.
   std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> cubes;
+  std::unordered_set<std::uint32_t> bridge;
   for (const MapCell& cell : index.cells) {
     if ((cell.lo.array() > hi.array()).any() || (cell.hi.array() < lo.array()).any()) continue;
     for (std::uint32_t i = cell.begin; i < cell.end; ++i) {
       const Eigen::Vector3f& p = index.points[i];
       if (p.z() < zmin || !Inside(p, lo, hi) || owned.count(CellKeyOf(p, kOwnVoxel))) continue;
-      if (index.normal[i].squaredNorm() > 0.0f) continue;  // planar: a wall, a roof, not a landmark
+      // Planar: a wall, a roof, not a landmark. Near the stem such points are passed through
+      // (a branch leaving the trunk), not taken: a facade just behind a pole stays out.
+      if (index.normal[i].squaredNorm() > 0.0f) {
+        if (!NearStem(stem, p)) continue;
+        bridge.insert(i);
+      }
       cubes[CellKeyOf(p, step)].push_back(i);
     }
   }
@@ -78,6 +121,7 @@ std::vector<std::uint32_t> GrowOne(const LandmarkCloud& cloud, const Landmark& l
   std::vector<std::pair<Eigen::Vector3f, int>> queue;
   queue.reserve(cloud.points.size());
   for (const auto& p : cloud.points) queue.emplace_back(p, 0);
+  for (const auto& p : StemSurfaceSeeds(stem, step)) queue.emplace_back(p, 0);
   for (std::size_t q = 0; q < queue.size(); ++q) {
     const Eigen::Vector3f p = queue[q].first;
     const int hop = queue[q].second;
@@ -95,7 +139,10 @@ std::vector<std::uint32_t> GrowOne(const LandmarkCloud& cloud, const Landmark& l
       }
     }
   }
-  std::vector<std::uint32_t> grown(taken.begin(), taken.end());
+  std::vector<std::uint32_t> grown;
+  for (std::uint32_t i : taken) {
+    if (!bridge.count(i)) grown.push_back(i);
+  }
   std::sort(grown.begin(), grown.end());
   return grown;
 }

@@ -7,7 +7,11 @@
 // far tree's cluster may start at its low branches; ground, kerbs, hedges, parked cars and
 // weeds at its foot stay out),
 // are not on a flat surface (the map index's planar voxels: walls, roofs) and lie in no other
-// landmark's voxels.
+// landmark's voxels. With from_stem, growth also starts from the surface of the stem fitted to
+// the landmark's points (stem_model.h), and passes through, without taking, the planar points
+// near that stem: a branch that leaves a trunk on the side the LiDAR did not see starts a
+// trunk's width from every map point of the trunk, beyond voxels that its root and the trunk's
+// edge make planar.
 #include "landmarker/projection/landmark_points.h"
 
 #include <vector>
@@ -18,6 +22,7 @@ struct GrowthOptions {
   double reach_m = 3.0;       ///< largest distance grown along connected points; 0 = off [m]
   double step_m = 0.2;        ///< largest gap between connected points [m]
   double min_height_m = 1.5;  ///< grown points stand at least this high above the base (or the lower level ground around it) [m]
+  bool from_stem = true;      ///< grow from the fitted stem's surface too, through planar points near it [-]
 };
 
 /// Appends to each cloud (of landmarks[k]) the map points it grows into. Deterministic.

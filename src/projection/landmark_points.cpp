@@ -293,6 +293,7 @@ LandmarkScene BuildLandmarkScene(const LandmarkSet& set, const PointCloud& map,
   growth.reach_m = options.grow_reach_m;
   growth.step_m = options.grow_step_m;
   growth.min_height_m = options.grow_min_height_m;
+  growth.from_stem = options.grow_from_stem;
   GrowLandmarkClouds(clouds, scene.landmarks, index, growth);
   // After growth: the stem's extra points must not let a pole grow into a tree beside it.
   for (std::size_t k = 0; options.stem_fill && k < stems.size(); ++k) {

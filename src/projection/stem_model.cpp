@@ -167,23 +167,26 @@ std::vector<StemSection> FitStemModel(const std::vector<Eigen::Vector3f>& points
   return sections;
 }
 
+std::optional<float> StemAxisDistance(const StemSection& s, const Eigen::Vector3f& p) {
+  if (!(p.z() >= s.bottom.z() && p.z() <= s.top.z())) return std::nullopt;
+  // The axis at the point's height (sections have a vertical extent: FitStemModel).
+  const float t = (p.z() - s.bottom.z()) / (s.top.z() - s.bottom.z());
+  const Eigen::Vector2f axis = s.bottom.head<2>() + t * (s.top.head<2>() - s.bottom.head<2>());
+  return (p.head<2>() - axis).norm();
+}
+
+int StemSectionAt(const std::vector<StemSection>& stem, const Eigen::Vector3f& p, double margin_m) {
+  for (std::size_t k = 0; k < stem.size(); ++k) {
+    const auto d = StemAxisDistance(stem[k], p);
+    if (d && *d <= stem[k].radius + margin_m) return static_cast<int>(k);
+  }
+  return -1;
+}
+
 std::vector<int> StemSectionOf(const std::vector<StemSection>& stem,
                                const std::vector<Eigen::Vector3f>& points, double margin_m) {
   std::vector<int> section(points.size(), -1);
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    const Eigen::Vector3f& p = points[i];
-    for (std::size_t k = 0; k < stem.size(); ++k) {
-      const StemSection& s = stem[k];
-      if (!(p.z() >= s.bottom.z() && p.z() <= s.top.z())) continue;
-      // The axis at the point's height (sections have a vertical extent: FitStemModel).
-      const float t = (p.z() - s.bottom.z()) / (s.top.z() - s.bottom.z());
-      const Eigen::Vector2f axis = s.bottom.head<2>() + t * (s.top.head<2>() - s.bottom.head<2>());
-      if ((p.head<2>() - axis).norm() <= s.radius + margin_m) {
-        section[i] = static_cast<int>(k);
-        break;
-      }
-    }
-  }
+  for (std::size_t i = 0; i < points.size(); ++i) section[i] = StemSectionAt(stem, points[i], margin_m);
   return section;
 }
 

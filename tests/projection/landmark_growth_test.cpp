@@ -203,6 +203,57 @@ TEST(LandmarkGrowth, ABaseAboveTheGroundDoesNotLiftTheGrowthFloor) {
   }
 }
 
+TEST(LandmarkGrowth, ABranchLeavingTheUnseenSideOfATrunkGrowsFromTheFittedStem) {
+  // Seen from one side only, a trunk's map points lie on its front; a branch that leaves its
+  // back starts a trunk's width away from all of them, further than one growth step (the map's
+  // trunk voxels are planar too). Growth also starts from the fitted stem's surface, which
+  // the branch touches. Simulated drive 2: tree GT 19's detected masks missed such a branch
+  // (box IoU 0.57; 0.89 with it).
+  MiniWorld w;
+  w.AddGround();
+  w.AddCylinder(kTreeBase, 0.2, 3.5, kTree);
+  // Behind the trunk as the scans see it (they stand at x < 10, y = 1): from 0.3 m off its
+  // axis, leaving towards +x, -y and rising.
+  const Eigen::Vector3d away = Eigen::Vector3d(1.0, -1.0, 0.0).normalized();
+  w.AddCapsule(kTreeBase + 0.3 * away + Eigen::Vector3d(0, 0, 2.0),
+               kTreeBase + 1.5 * away + Eigen::Vector3d(0, 0, 2.6), 0.03, kTree);
+  Street s;
+  for (double x : {2.0, 5.0, 8.0}) w.Scan({x, 1.0, 1.73}, -80, 80, 0.3, -24, 26, 0.5, 40.0, s.map);
+  Landmark tree;
+  tree.id = kTree;
+  tree.class_name = "tree";
+  tree.base = kTreeBase;
+  tree.centroid = kTreeBase + Eigen::Vector3d(0, 0, 1.75);
+  tree.height = 3.5;
+  tree.diameter = 0.4;
+  s.landmarks.landmarks = {tree};
+
+  std::size_t branch_in_map = 0;
+  for (std::size_t i = 0; i < s.map.size(); ++i) {
+    branch_in_map += InstanceOf(s.map, i) == kTree && RadiusFromTrunk(s.map.points[i]) > 0.3 ? 1 : 0;
+  }
+  ASSERT_GT(branch_in_map, 20u);  // the scans see the branch beyond the trunk's silhouette
+  const auto branch_points = [](const LandmarkCloud& cloud) {
+    std::size_t n = 0;
+    for (const auto& p : cloud.points) n += RadiusFromTrunk(p) > 0.3 ? 1 : 0;
+    return n;
+  };
+  ProjectionOptions o = Cylinder(3.0);
+  const LandmarkScene from_stem = Build(s, o);
+  o.grow_from_stem = false;
+  const LandmarkScene from_points = Build(s, o);
+  o.grow_reach_m = 0.0;
+  const std::size_t own = Build(s, o).clouds[0].points.size();
+  EXPECT_EQ(branch_points(from_points.clouds[0]), 0u);
+  // Most of it (63 of 73 map points; the rest are patches further than a step from the others).
+  EXPECT_GE(branch_points(from_stem.clouds[0]), 0.8 * static_cast<double>(branch_in_map));
+  const auto& grown = from_stem.clouds[0].points;
+  ASSERT_GT(grown.size(), own);
+  for (int id : InstancesOf(s.map, {grown.begin() + static_cast<std::ptrdiff_t>(own), grown.end()})) {
+    EXPECT_EQ(id, kTree);
+  }
+}
+
 TEST(LandmarkGrowth, IsDeterministic) {
   const Street s = MakeStreet();
   const LandmarkScene a = Build(s, Cylinder(3.0)), b = Build(s, Cylinder(3.0));

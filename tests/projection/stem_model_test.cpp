@@ -123,6 +123,10 @@ TEST(StemModel, PointsOnTheStemAreFoundWithTheirSection) {
       {std::numeric_limits<float>::quiet_NaN(), 0, 0.5f}};
   EXPECT_EQ(StemSectionOf(stem, points, 0.07), (std::vector<int>{0, 0, -1, 1, -1, -1, -1, -1}));
   EXPECT_EQ(StemSectionOf({}, points, 0.07), std::vector<int>(points.size(), -1));
+  // The distance from the axis at the point's height, none outside the section's height.
+  EXPECT_NEAR(StemAxisDistance(stem[1], points[3]).value(), 0.21f, 1e-5f);
+  EXPECT_FALSE(StemAxisDistance(stem[0], points[3]).has_value());
+  EXPECT_FALSE(StemAxisDistance(stem[1], points[5]).has_value());
 }
 
 }  // namespace

@@ -165,6 +165,11 @@ struct ProjectionOptions {
   /// Growth: grown points stand at least this high above the landmark's base (or the level
   /// ground around it, where lower) [m].
   double grow_min_height_m = 1.5;
+  /// Growth starts from the surface of the landmark's fitted stem as well, and passes through
+  /// (without taking) planar map points within two radii of it: a branch that leaves a trunk on
+  /// the side the LiDAR did not see starts a trunk's width away from every map point of the
+  /// trunk, in voxels its root and the trunk's edge make planar [-].
+  bool grow_from_stem = true;
   /// Distorted cameras: accept points whose normalised radius is at most this factor times the
   /// radius of the image corners (and where the distortion polynomial is still monotonic) [-].
   double distortion_radius_factor = 1.15;
@@ -285,6 +290,9 @@ struct ProjectionOptions {
             "growth: only into points this high above the landmark's base or the level ground "
             "around it, where lower (keeps ground, hedges, cars and weeds out) [m]",
             Bounds{0.0, 20.0});
+    v.Field("grow_from_stem", grow_from_stem,
+            "growth also starts from the fitted stem's surface and passes planar points near it "
+            "(branches leaving the trunk's unseen side)");
     v.Field("distortion_radius_factor", distortion_radius_factor,
             "distorted cameras: keep points up to this factor x the image corners' normalised "
             "radius (and only where the distortion is monotonic) [-]",
