@@ -235,6 +235,14 @@ std::vector<LandmarkCloud> FromLabels(const std::vector<Landmark>& landmarks, co
   return clouds;
 }
 
+// The points outside [begin, end).
+std::vector<Eigen::Vector3f> WithoutRange(const std::vector<Eigen::Vector3f>& points, std::size_t begin,
+                                          std::size_t end) {
+  std::vector<Eigen::Vector3f> out(points.begin(), points.begin() + static_cast<std::ptrdiff_t>(begin));
+  out.insert(out.end(), points.begin() + static_cast<std::ptrdiff_t>(end), points.end());
+  return out;
+}
+
 std::size_t CountNonEmpty(const std::vector<LandmarkCloud>& clouds) {
   return static_cast<std::size_t>(
       std::count_if(clouds.begin(), clouds.end(), [](const LandmarkCloud& c) { return !c.points.empty(); }));
@@ -294,7 +302,11 @@ LandmarkScene BuildLandmarkScene(const LandmarkSet& set, const PointCloud& map,
   growth.step_m = options.grow_step_m;
   growth.min_height_m = options.grow_min_height_m;
   growth.from_stem = options.grow_from_stem;
+  // Points [own, grown_end) of each cloud are the grown ones (stem fill appends after them).
+  std::vector<std::size_t> own(clouds.size()), grown_end(clouds.size());
+  for (std::size_t k = 0; k < clouds.size(); ++k) own[k] = clouds[k].points.size();
   GrowLandmarkClouds(clouds, scene.landmarks, index, growth);
+  for (std::size_t k = 0; k < clouds.size(); ++k) grown_end[k] = clouds[k].points.size();
   // After growth: the stem's extra points must not let a pole grow into a tree beside it.
   for (std::size_t k = 0; options.stem_fill && k < stems.size(); ++k) {
     if (!stems[k] || clouds[k].source != "clusters") continue;
@@ -319,7 +331,9 @@ LandmarkScene BuildLandmarkScene(const LandmarkSet& set, const PointCloud& map,
       FinishBounds(clouds[k]);
     }
     if (options.stem_silhouette) {
-      clouds[k].stem = FitStemModel(clouds[k].points);
+      // Fitted without the grown points: growth takes branches and crown edges, not the stem,
+      // and a few of them beside it could end the fitted stem early (KITTI tree #15).
+      clouds[k].stem = FitStemModel(WithoutRange(clouds[k].points, own[k], grown_end[k]));
       if (options.stem_points_margin_m >= 0.0 && !clouds[k].stem.empty()) {
         clouds[k].stem_section = StemSectionOf(clouds[k].stem, clouds[k].points, options.stem_points_margin_m);
       }

@@ -254,6 +254,23 @@ TEST(LandmarkGrowth, ABranchLeavingTheUnseenSideOfATrunkGrowsFromTheFittedStem) 
   }
 }
 
+TEST(LandmarkGrowth, TheStemIsFittedWithoutTheGrownPoints) {
+  // Growth takes branches and crown edges, not the stem; on a sparse far trunk (KITTI tree #15)
+  // a few grown points beside it changed where the fitted stem ended.
+  const Street s = MakeStreet();
+  const LandmarkScene grown = Build(s, Cylinder(3.0)), bare = Build(s, Cylinder(0.0));
+  ASSERT_GT(grown.clouds[0].points.size(), bare.clouds[0].points.size());
+  const auto& a = grown.clouds[0].stem;
+  const auto& b = bare.clouds[0].stem;
+  ASSERT_FALSE(b.empty());
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    EXPECT_EQ(a[k].bottom, b[k].bottom);
+    EXPECT_EQ(a[k].top, b[k].top);
+    EXPECT_EQ(a[k].radius, b[k].radius);
+  }
+}
+
 TEST(LandmarkGrowth, IsDeterministic) {
   const Street s = MakeStreet();
   const LandmarkScene a = Build(s, Cylinder(3.0)), b = Build(s, Cylinder(3.0));
