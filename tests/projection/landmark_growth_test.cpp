@@ -33,6 +33,25 @@ struct Street {
   LandmarkSet landmarks;
 };
 
+// The three scans along the street that every test map is made of.
+PointCloud ScanFromTheStreet(const MiniWorld& w) {
+  PointCloud map;
+  for (double x : {2.0, 5.0, 8.0}) w.Scan({x, 1.0, 1.73}, -80, 80, 0.3, -24, 26, 0.5, 40.0, map);
+  return map;
+}
+
+// The tree as a survey or labels list it: by its trunk.
+Landmark TreeByItsTrunk(double height, double centroid_z) {
+  Landmark tree;
+  tree.id = kTree;
+  tree.class_name = "tree";
+  tree.base = kTreeBase;
+  tree.centroid = kTreeBase + Eigen::Vector3d(0, 0, centroid_z);
+  tree.height = height;
+  tree.diameter = 0.4;
+  return tree;
+}
+
 // Ground; a tree (trunk, one rising branch, a crown wider than any trunk cylinder); a car parked
 // 0.15 m from the trunk; a pole in front of a facade. The landmarks list the tree by its trunk
 // only.
@@ -59,14 +78,8 @@ Street MakeStreet() {
            kTreeBase + Eigen::Vector3d(1.0, -0.35, 1.4), 0);
   w.AddCylinder(kPoleBase, 0.08, 4.0, kPole);
   Street s;
-  for (double x : {2.0, 5.0, 8.0}) w.Scan({x, 1.0, 1.73}, -80, 80, 0.3, -24, 26, 0.5, 40.0, s.map);
-  Landmark tree;
-  tree.id = kTree;
-  tree.class_name = "tree";
-  tree.base = kTreeBase;
-  tree.centroid = kTreeBase + Eigen::Vector3d(0, 0, 2.5);
-  tree.height = 5.4;
-  tree.diameter = 0.4;
+  s.map = ScanFromTheStreet(w);
+  const Landmark tree = TreeByItsTrunk(5.4, 2.5);
   Landmark pole = tree;
   pole.id = kPole;
   pole.class_name = "pole";
@@ -218,15 +231,8 @@ TEST(LandmarkGrowth, ABranchLeavingTheUnseenSideOfATrunkGrowsFromTheFittedStem) 
   w.AddCapsule(kTreeBase + 0.3 * away + Eigen::Vector3d(0, 0, 2.0),
                kTreeBase + 1.5 * away + Eigen::Vector3d(0, 0, 2.6), 0.03, kTree);
   Street s;
-  for (double x : {2.0, 5.0, 8.0}) w.Scan({x, 1.0, 1.73}, -80, 80, 0.3, -24, 26, 0.5, 40.0, s.map);
-  Landmark tree;
-  tree.id = kTree;
-  tree.class_name = "tree";
-  tree.base = kTreeBase;
-  tree.centroid = kTreeBase + Eigen::Vector3d(0, 0, 1.75);
-  tree.height = 3.5;
-  tree.diameter = 0.4;
-  s.landmarks.landmarks = {tree};
+  s.map = ScanFromTheStreet(w);
+  s.landmarks.landmarks = {TreeByItsTrunk(3.5, 1.75)};
 
   std::size_t branch_in_map = 0;
   for (std::size_t i = 0; i < s.map.size(); ++i) {
