@@ -177,13 +177,17 @@ clustering:
 
 # column extraction from wide clusters: a narrow top (radius) with free space around it
 # (nothing between radius and 2 x radius in the top band) is cut out as a cylinder of
-# that radius. Separates poles from the hedges, fences and cars they touch. Raise radius
-# for wide signs; raise top_band to demand more free space.
+# that radius. Separates poles from the hedges, fences and cars they touch. A top free
+# within 2 x narrow_radius whose surroundings within 2 x radius hold only other such tops
+# (two posts under one board) is cut out with narrow_radius. Raise radius for wide signs;
+# raise top_band to demand more free space.
 columns:
   # cut pole-like columns out of wide clusters
   enabled: true
   # radius of the cut-out cylinder around a column's axis [m]
   radius: 0.4
+  # a top not free at radius is tried again with this radius (0 = never) [m]
+  narrow_radius: 0.2
   # height of the top band that must be free around it [m]
   top_band: 0.5
   # share of the top band's points allowed between radius and 2 x radius [0-1]

@@ -80,22 +80,20 @@ std::vector<std::vector<std::uint32_t>> SplitOne(const std::vector<Eigen::Vector
     return a.z != b.z ? a.z > b.z : a.key < b.key;
   });
 
-  std::vector<Eigen::Vector2d> axes;
-  std::vector<std::vector<std::uint32_t>> columns;
-  std::vector<std::uint32_t> in_column;
-  for (const CellTop& seed : seeds) {
-    bool near_accepted = false;
-    for (const auto& a : axes) near_accepted |= (a - seed.xy).norm() < 2.0 * r;
-    if (near_accepted) continue;
+  // A column of radius `radius` around the seed: its points, or empty when its top band holds
+  // more than max_clutter of points between radius and `free_radius` that `excused` does not
+  // excuse, or it is too small or too short. `axis` receives its axis.
+  const auto column_at = [&](const CellTop& seed, double radius, double free_radius,
+                             const auto& excused, Eigen::Vector2d& axis) {
     const float band_low = seed.z - static_cast<float>(o.top_band);
-    // The axis: centroid of the top band's points within r of the seed, refined once.
-    Eigen::Vector2d axis = seed.xy;
+    // The axis: centroid of the top band's points within radius of the seed, refined once.
+    axis = seed.xy;
     for (int pass = 0; pass < 2; ++pass) {
       Eigen::Vector2d sum = Eigen::Vector2d::Zero();
       int n = 0;
-      index.ForEachNear(axis, r, [&](std::uint32_t i) {
+      index.ForEachNear(axis, radius, [&](std::uint32_t i) {
         const Eigen::Vector3f& p = points[i];
-        if (p.z() >= band_low && (p.head<2>().cast<double>() - axis).norm() <= r) {
+        if (p.z() >= band_low && (p.head<2>().cast<double>() - axis).norm() <= radius) {
           sum += p.head<2>().cast<double>();
           ++n;
         }
@@ -103,27 +101,93 @@ std::vector<std::vector<std::uint32_t>> SplitOne(const std::vector<Eigen::Vector
       if (n > 0) axis = sum / n;
     }
     int inner = 0, outer = 0;
-    index.ForEachNear(axis, 2.0 * r, [&](std::uint32_t i) {
+    index.ForEachNear(axis, free_radius, [&](std::uint32_t i) {
       const Eigen::Vector3f& p = points[i];
       if (p.z() < band_low) return;
       const double d = (p.head<2>().cast<double>() - axis).norm();
-      if (d <= r) ++inner;
-      else if (d <= 2.0 * r) ++outer;
+      if (d <= radius) ++inner;
+      else if (d <= free_radius && !excused(p)) ++outer;
     });
-    if (inner == 0 || outer > o.max_clutter * (inner + outer)) continue;
     std::vector<std::uint32_t> column;
+    if (inner == 0 || outer > o.max_clutter * (inner + outer)) return column;
     float z_min = std::numeric_limits<float>::max();
-    index.ForEachNear(axis, r, [&](std::uint32_t i) {
-      if ((points[i].head<2>().cast<double>() - axis).norm() <= r) {
+    index.ForEachNear(axis, radius, [&](std::uint32_t i) {
+      if ((points[i].head<2>().cast<double>() - axis).norm() <= radius) {
         column.push_back(i);
         z_min = std::min(z_min, points[i].z());
       }
     });
-    if (static_cast<int>(column.size()) < o.min_points || seed.z - z_min < o.min_height) continue;
-    axes.push_back(axis);
+    if (static_cast<int>(column.size()) < o.min_points || seed.z - z_min < o.min_height) {
+      column.clear();
+    }
+    return column;
+  };
+  const auto nothing_excused = [](const Eigen::Vector3f&) { return false; };
+
+  // Two posts closer than 2 x radius (a pair under one board) are each other's clutter. A top
+  // that is free within 2 x narrow_radius is a twin candidate; a candidate whose surroundings
+  // within 2 x radius hold nothing but other candidates' tops is cut out at narrow_radius. A
+  // sapling's leader is free at the narrow radius too, but its crown is not another candidate.
+  const double n = o.narrow_radius;
+  struct Top {
+    Eigen::Vector2d axis;
+    float z;
+  };
+  std::vector<Top> twins;
+  std::vector<bool> is_twin(seeds.size(), false);
+  if (n > 0.0 && n < r) {
+    for (std::size_t k = 0; k < seeds.size(); ++k) {
+      Eigen::Vector2d axis;
+      if (!column_at(seeds[k], n, 2.0 * n, nothing_excused, axis).empty()) {
+        twins.push_back({axis, seeds[k].z});
+        is_twin[k] = true;
+      }
+    }
+  }
+
+  struct Axis {
+    Eigen::Vector2d xy;
+    double radius;
+  };
+  std::vector<Axis> axes;
+  std::vector<std::vector<std::uint32_t>> columns;
+  std::vector<std::uint32_t> in_column;
+  const auto accept = [&](const Eigen::Vector2d& axis, double radius,
+                          std::vector<std::uint32_t> column) {
+    axes.push_back({axis, radius});
     in_column.insert(in_column.end(), column.begin(), column.end());
     std::sort(column.begin(), column.end());
     columns.push_back(std::move(column));
+  };
+  const auto near_accepted = [&](const Eigen::Vector2d& xy, double radius) {
+    for (const Axis& a : axes) {
+      if ((a.xy - xy).norm() < a.radius + radius) return true;
+    }
+    return false;
+  };
+  for (std::size_t k = 0; k < seeds.size(); ++k) {
+    const CellTop& seed = seeds[k];
+    Eigen::Vector2d axis;
+    if (!near_accepted(seed.xy, r)) {
+      auto column = column_at(seed, r, 2.0 * r, nothing_excused, axis);
+      if (!column.empty()) {
+        accept(axis, r, std::move(column));
+        continue;
+      }
+    }
+    if (!is_twin[k] || near_accepted(seed.xy, n)) continue;
+    const auto other_twin = [&](const Eigen::Vector3f& p) {
+      for (const Top& t : twins) {
+        const double d = (p.head<2>().cast<double>() - t.axis).norm();
+        if (d <= n && (t.axis - seed.xy).norm() > 2.0 * n &&
+            std::abs(t.z - seed.z) <= static_cast<float>(o.top_band)) {
+          return true;
+        }
+      }
+      return false;
+    };
+    auto column = column_at(seed, n, 2.0 * r, other_twin, axis);
+    if (!column.empty()) accept(axis, n, std::move(column));
   }
   if (columns.empty()) return {cluster};
 
