@@ -3,6 +3,7 @@
 #include "landmarker/segmentation/clustering.h"
 #include "landmarker/segmentation/label_instances.h"
 #include "landmarker/segmentation/segment.h"
+#include "holding.h"
 #include "scenes.h"
 #include "test_support.h"
 
@@ -136,37 +137,17 @@ TEST(Columns, ASaplingsLeaderIsNotCutOutAtTheNarrowRadius) {
   EXPECT_EQ(SplitColumns(points, clusters, clustering.tolerance, {}), clusters);
 }
 
-/// How many clusters of `r` hold at least 20 % of `part` (ascending indices), and the largest
-/// share of it one cluster holds together with that cluster's size.
-struct Holding {
-  int pieces = 0;
-  double best_share = 0.0;
-  std::size_t best_size = 0;
-};
-Holding HoldingOf(const SegmentationResult& r, const std::vector<std::uint32_t>& part) {
-  Holding h;
-  for (const auto& c : r.clusters) {
-    std::vector<std::uint32_t> common;
-    std::set_intersection(c.indices.begin(), c.indices.end(), part.begin(), part.end(),
-                          std::back_inserter(common));
-    const double share = static_cast<double>(common.size()) / static_cast<double>(part.size());
-    h.pieces += share >= 0.2;
-    if (share > h.best_share) h.best_share = share, h.best_size = c.indices.size();
-  }
-  return h;
-}
-
 // Real scans: the pair of posts in the fence of seq 07 scans 0-3 (pole-labelled points at
 // x 10.2-11.3 m, y 5.5-6.1 m; scan 1 labels them as one instance) becomes a cluster per post,
 // and no other labelled landmark within 25 m ends in more pieces.
 TEST(Columns, RealPostsInAFenceGetAClusterEach) {
   for (int scan = 0; scan < 4; ++scan) {
-    const std::string name = "semantickitti_seq07/velodyne/00000" + std::to_string(scan);
-    LANDMARKER_REQUIRE_DATA(bin, name + ".bin");
-    LANDMARKER_REQUIRE_DATA(label, "semantickitti_seq07/labels/00000" + std::to_string(scan) + ".label");
+    const test::LabelledScan real = test::ReadSeq07Scan(test::DataDir(), scan);
+    if (real.points.empty()) GTEST_SKIP() << "real data not found: " << real.name;
+    const std::string& name = real.name;
+    const auto& labels = real.labels;
     PointCloud map;
-    map.points = test::ReadBinPoints(bin);
-    const auto labels = test::ReadLabelWords(label);
+    map.points = real.points;
     SegmentationOptions single;
     single.columns.narrow_radius = 0.0;
     const SegmentationResult before = Segment(map, single);
@@ -183,7 +164,7 @@ TEST(Columns, RealPostsInAFenceGetAClusterEach) {
     }
     for (const auto& post : posts) {
       ASSERT_GE(post.size(), 30u) << name;
-      const Holding was = HoldingOf(before, post), is = HoldingOf(after, post);
+      const test::Holding was = test::HoldingOf(before, post), is = test::HoldingOf(after, post);
       EXPECT_GT(was.best_size, 10 * post.size()) << name << ": the fence's cluster";
       EXPECT_GE(is.best_share, 0.8) << name << " at x " << map.points[post[0]].x();
       EXPECT_LT(is.best_size, 3 * post.size()) << name << " at x " << map.points[post[0]].x();
@@ -193,7 +174,7 @@ TEST(Columns, RealPostsInAFenceGetAClusterEach) {
     gt.range = 25.0;
     for (const auto& in : InstancesFromLabels(map.points, labels, gt)) {
       if (in_fence(in.position.cast<float>())) continue;
-      EXPECT_LE(HoldingOf(after, in.indices).pieces, HoldingOf(before, in.indices).pieces)
+      EXPECT_LE(test::HoldingOf(after, in.indices).pieces, test::HoldingOf(before, in.indices).pieces)
           << name << ": " << in.class_name << " at " << in.position.transpose();
     }
   }

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <string>
 #include <vector>
 
 namespace landmarker::test {
@@ -65,6 +66,25 @@ inline std::vector<std::uint32_t> ReadLabelWords(const std::filesystem::path& pa
   std::vector<std::uint32_t> words(std::filesystem::file_size(path) / 4);
   in.read(reinterpret_cast<char*>(words.data()), static_cast<std::streamsize>(words.size() * 4));
   return words;
+}
+
+/// SemanticKITTI seq 07 scan `scan` of the real-data folder `data` with its label words; no
+/// points when its files are absent (`name` says which).
+struct LabelledScan {
+  std::string name;
+  std::vector<Eigen::Vector3f> points;
+  std::vector<std::uint32_t> labels;
+};
+inline LabelledScan ReadSeq07Scan(const std::filesystem::path& data, int scan) {
+  const std::string stem = "00000" + std::to_string(scan);
+  LabelledScan s;
+  s.name = "semantickitti_seq07/velodyne/" + stem + ".bin";
+  const auto bin = data / s.name;
+  const auto label = data / ("semantickitti_seq07/labels/" + stem + ".label");
+  if (!std::filesystem::exists(bin) || !std::filesystem::exists(label)) return s;
+  s.points = ReadBinPoints(bin);
+  s.labels = ReadLabelWords(label);
+  return s;
 }
 
 /// The points within a horizontal box.

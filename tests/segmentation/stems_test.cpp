@@ -3,6 +3,7 @@
 #include "landmarker/segmentation/clustering.h"
 #include "landmarker/segmentation/label_instances.h"
 #include "landmarker/segmentation/segment.h"
+#include "holding.h"
 #include "scenes.h"
 #include "test_support.h"
 
@@ -279,29 +280,21 @@ TEST(Stems, TheFrontEndGivesThePoleAndTheTreeAClusterEach) {
 // more clusters (of at least 20 % of its points) than without it.
 TEST(Stems, RealScansKeepEveryLabelledLandmarkInOnePiece) {
   for (int scan = 0; scan < 4; ++scan) {
-    const std::string name = "semantickitti_seq07/velodyne/00000" + std::to_string(scan);
-    LANDMARKER_REQUIRE_DATA(bin, name + ".bin");
-    LANDMARKER_REQUIRE_DATA(label, "semantickitti_seq07/labels/00000" + std::to_string(scan) + ".label");
+    const test::LabelledScan real = test::ReadSeq07Scan(test::DataDir(), scan);
+    if (real.points.empty()) GTEST_SKIP() << "real data not found: " << real.name;
+    const std::string& name = real.name;
     PointCloud map;
-    map.points = test::ReadBinPoints(bin);
-    const auto labels = test::ReadLabelWords(label);
+    map.points = real.points;
     LabelGroundTruthOptions gt;
     gt.range = 25.0;
-    const auto instances = InstancesFromLabels(map.points, labels, gt);
+    const auto instances = InstancesFromLabels(map.points, real.labels, gt);
     ASSERT_FALSE(instances.empty());
     SegmentationOptions off;
     off.stems.enabled = false;
     const SegmentationResult without = Segment(map, off);
     const SegmentationResult with = Segment(map, {});
     auto pieces = [](const SegmentationResult& r, const LabelledInstance& in) {
-      int n = 0;
-      for (const auto& c : r.clusters) {
-        std::vector<std::uint32_t> common;
-        std::set_intersection(c.indices.begin(), c.indices.end(), in.indices.begin(),
-                              in.indices.end(), std::back_inserter(common));
-        n += static_cast<double>(common.size()) >= 0.2 * static_cast<double>(in.indices.size());
-      }
-      return n;
+      return test::HoldingOf(r, in.indices).pieces;
     };
     for (const auto& in : instances) {
       EXPECT_LE(pieces(with, in), pieces(without, in))
