@@ -133,9 +133,11 @@ std::vector<std::vector<std::uint32_t>> SplitOne(const std::vector<Eigen::Vector
     Eigen::Vector2d axis;
     float z;
   };
+  // Found on first need: most wide clusters have no seed that fails at radius.
   std::vector<Top> twins;
-  std::vector<bool> is_twin(seeds.size(), false);
-  if (n > 0.0 && n < r) {
+  std::vector<bool> is_twin;
+  const auto find_twins = [&] {
+    is_twin.assign(seeds.size(), false);
     for (std::size_t k = 0; k < seeds.size(); ++k) {
       Eigen::Vector2d axis;
       if (!column_at(seeds[k], n, 2.0 * n, nothing_excused, axis).empty()) {
@@ -143,7 +145,7 @@ std::vector<std::vector<std::uint32_t>> SplitOne(const std::vector<Eigen::Vector
         is_twin[k] = true;
       }
     }
-  }
+  };
 
   struct Axis {
     Eigen::Vector2d xy;
@@ -175,6 +177,8 @@ std::vector<std::vector<std::uint32_t>> SplitOne(const std::vector<Eigen::Vector
         continue;
       }
     }
+    if (n <= 0.0 || n >= r) continue;
+    if (is_twin.empty()) find_twins();
     if (!is_twin[k] || near_accepted(seed.xy, n)) continue;
     const auto other_twin = [&](const Eigen::Vector3f& p) {
       for (const Top& t : twins) {
