@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <numeric>
 #include <random>
 #include <utility>
 
@@ -74,17 +75,6 @@ TEST(Columns, TreeCrownAndNarrowClustersAreLeftAlone) {
 
 /// The number of points of [begin, end) in the cluster of `split` that holds most of them, and
 /// that cluster's size.
-std::pair<std::size_t, std::size_t> BestHolder(const std::vector<std::vector<std::uint32_t>>& split,
-                                               std::size_t begin, std::size_t end) {
-  std::pair<std::size_t, std::size_t> best{0, 0};
-  for (const auto& c : split) {
-    std::size_t held = 0;
-    for (auto i : c) held += i >= begin && i < end;
-    if (held > best.first) best = {held, c.size()};
-  }
-  return best;
-}
-
 // SemanticKITTI seq 07 scan 0: two 2.2 m posts 0.7 m apart stand in a fence and a hedge. Each
 // post's top is the other's clutter within 2 x 0.4 m, so neither was cut out.
 TEST(Columns, TwoPostsCloserThanTwiceTheRadiusAreCutOutEach) {
@@ -108,9 +98,11 @@ TEST(Columns, TwoPostsCloserThanTwiceTheRadiusAreCutOutEach) {
 
   const auto split = SplitColumns(points, merged, clustering.tolerance, {});
   for (const auto& [begin, stop] : {std::pair{first, second}, std::pair{second, end}}) {
-    const auto [held, size] = BestHolder(split, begin, stop);
-    EXPECT_EQ(held, stop - begin);            // the whole post, alone: not both posts
-    EXPECT_LT(size, (stop - begin) + 400u);   // and only the fence within 0.2 m of it
+    std::vector<std::uint32_t> post(stop - begin);
+    std::iota(post.begin(), post.end(), static_cast<std::uint32_t>(begin));
+    const test::Holding held = test::HoldingOf(split, post);
+    EXPECT_EQ(held.best_share, 1.0);                  // the whole post, alone: not both posts
+    EXPECT_LT(held.best_size, (stop - begin) + 400u);  // and only the fence within 0.2 m of it
   }
 }
 
@@ -142,12 +134,12 @@ TEST(Columns, ASaplingsLeaderIsNotCutOutAtTheNarrowRadius) {
 // and no other labelled landmark within 25 m ends in more pieces.
 TEST(Columns, RealPostsInAFenceGetAClusterEach) {
   for (int scan = 0; scan < 4; ++scan) {
-    const test::LabelledScan real = test::ReadSeq07Scan(test::DataDir(), scan);
+    test::LabelledScan real = test::ReadSeq07Scan(test::DataDir(), scan);
     if (real.points.empty()) GTEST_SKIP() << "real data not found: " << real.name;
     const std::string& name = real.name;
     const auto& labels = real.labels;
     PointCloud map;
-    map.points = real.points;
+    map.points = std::move(real.points);
     SegmentationOptions single;
     single.columns.narrow_radius = 0.0;
     const SegmentationResult before = Segment(map, single);

@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <iterator>
 #include <vector>
 
 namespace landmarker::test {
@@ -17,18 +16,26 @@ struct Holding {
   std::size_t best_size = 0;   ///< that cluster's size [points]
 };
 
-/// `part`: ascending point indices.
-inline Holding HoldingOf(const SegmentationResult& r, const std::vector<std::uint32_t>& part) {
+/// `clusters`: index lists in any order; `part`: ascending point indices.
+inline Holding HoldingOf(const std::vector<std::vector<std::uint32_t>>& clusters,
+                         const std::vector<std::uint32_t>& part) {
   Holding h;
-  for (const auto& c : r.clusters) {
-    std::vector<std::uint32_t> common;
-    std::set_intersection(c.indices.begin(), c.indices.end(), part.begin(), part.end(),
-                          std::back_inserter(common));
-    const double share = static_cast<double>(common.size()) / static_cast<double>(part.size());
+  for (const auto& c : clusters) {
+    const auto common = std::count_if(c.begin(), c.end(), [&](std::uint32_t i) {
+      return std::binary_search(part.begin(), part.end(), i);
+    });
+    const double share = static_cast<double>(common) / static_cast<double>(part.size());
     h.pieces += share >= 0.2;
-    if (share > h.best_share) h.best_share = share, h.best_size = c.indices.size();
+    if (share > h.best_share) h.best_share = share, h.best_size = c.size();
   }
   return h;
+}
+
+inline Holding HoldingOf(const SegmentationResult& r, const std::vector<std::uint32_t>& part) {
+  std::vector<std::vector<std::uint32_t>> clusters;
+  clusters.reserve(r.clusters.size());
+  for (const auto& c : r.clusters) clusters.push_back(c.indices);
+  return HoldingOf(clusters, part);
 }
 
 }  // namespace landmarker::test

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <utility>
 
 namespace landmarker {
 namespace {
@@ -280,11 +281,11 @@ TEST(Stems, TheFrontEndGivesThePoleAndTheTreeAClusterEach) {
 // more clusters (of at least 20 % of its points) than without it.
 TEST(Stems, RealScansKeepEveryLabelledLandmarkInOnePiece) {
   for (int scan = 0; scan < 4; ++scan) {
-    const test::LabelledScan real = test::ReadSeq07Scan(test::DataDir(), scan);
+    test::LabelledScan real = test::ReadSeq07Scan(test::DataDir(), scan);
     if (real.points.empty()) GTEST_SKIP() << "real data not found: " << real.name;
     const std::string& name = real.name;
     PointCloud map;
-    map.points = real.points;
+    map.points = std::move(real.points);
     LabelGroundTruthOptions gt;
     gt.range = 25.0;
     const auto instances = InstancesFromLabels(map.points, real.labels, gt);
