@@ -99,6 +99,33 @@ TEST_F(LabelCli, FrameSelectionKeepsTheMapFrame) {
   EXPECT_EQ(Annotations(dir_ / "some" / "coco" / "image_02.json"), expected);
 }
 
+TEST_F(LabelCli, FrameSelectionKeepsTheFrameOfTheLandmarksWhenTheMapHasNoOrigin) {
+  // The map without its map.json: the landmarks' origin gives the frame. Before, the poses
+  // started at frame 1's fix and every mask moved (2 px at 55 m on a 40-frame drive).
+  const fs::path bare = dir_ / "bare" / "map.pcd";
+  fs::create_directories(bare.parent_path());
+  fs::copy_file(map_, bare);
+  map_ = bare;
+  const fs::path landmarks = Sim().ground_truth / "landmarks.json";
+  const auto all = Label(Sim().drive, landmarks, dir_ / "all");
+  ASSERT_EQ(all.exit_code, 0) << all.err;
+  const auto some = Label(Sim().drive, landmarks, dir_ / "some", {"--frames", "1:2"});
+  ASSERT_EQ(some.exit_code, 0) << some.err;
+  auto expected = Annotations(dir_ / "all" / "coco" / "image_02.json");
+  std::erase_if(expected, [](const auto& kv) { return kv.first.first == 0; });
+  ASSERT_FALSE(expected.empty());
+  EXPECT_EQ(Annotations(dir_ / "some" / "coco" / "image_02.json"), expected);
+
+  // Neither has an origin: the frame is a guess, and the user is told which.
+  auto plain = nlohmann::json::parse(std::ifstream(landmarks));
+  plain.erase("origin");
+  const fs::path no_origin = dir_ / "landmarks.json";
+  std::ofstream(no_origin) << plain.dump();
+  const auto guessed = Label(Sim().drive, no_origin, dir_ / "guessed", {"--frames", "1:2"});
+  ASSERT_EQ(guessed.exit_code, 0) << guessed.err;
+  EXPECT_NE(guessed.err.find("first fix of --frames 1:2"), std::string::npos) << guessed.err;
+}
+
 TEST_F(LabelCli, LandmarksFromAnotherMapFrameAreRefused) {
   // The same landmarks, but georeferenced 100 m further north: their map frame is another one.
   auto landmarks = nlohmann::json::parse(std::ifstream(Sim().ground_truth / "landmarks.json"));

@@ -79,13 +79,21 @@ int RunLabel(Invocation& invocation) {
   std::optional<GeoPoint> map_origin;
   if (!map_path.empty()) map_origin = ReadMapOrigin(map_path);
   // A georeferenced drive's map frame is the ENU plane at its first usable fix, which moves with
-  // --frames: put the camera poses in the frame of the map (or of the landmarks when the map is
-  // built here), unless poses.origin fixes it.
-  const std::optional<GeoPoint> frame_origin = map_path.empty() ? landmarks.origin : map_origin;
+  // --frames: put the camera poses in the frame of the map, or of the landmarks when the map
+  // is built here or has no origin of its own (a map without its map.json), unless
+  // poses.origin fixes it.
+  const std::optional<GeoPoint> frame_origin = map_origin ? map_origin : landmarks.origin;
   if (frame_origin && config.poses.origin.empty()) {
     config.poses.origin = {frame_origin->latitude, frame_origin->longitude, frame_origin->altitude};
   }
+  const bool origin_guessed = !frame_origin && config.poses.origin.empty();
   Drive drive = OpenDrive(input, config.dataset, config.poses);
+  if (origin_guessed && drive.origin && !config.dataset.frames.empty() && !map_path.empty()) {
+    LogWarn("neither {} nor {} has a geodetic origin: the map frame is taken to start at the "
+            "first fix of --frames {} (as build-map --frames does); set poses.origin if the map "
+            "was built from other frames",
+            landmarks_path.string(), map_path.string(), config.dataset.frames);
+  }
   drive.lidar.read.shift_threshold = config.io.shift_threshold;
   LogInfo("{}", DescribeDrive(drive));
   PointCloud map;
