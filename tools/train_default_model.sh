@@ -70,6 +70,11 @@ fi
 
 samples+=("${extra[@]}")
 
-"$LM" train --output "$MODEL" "${samples[@]}" --cv 5 --progress none --quiet > "$BUILD_DIR/default_report.txt"
-mv "$BUILD_DIR/default_report.txt" "$REPORT"
+# The report goes to a file of its own beside the final one: two trainings at once (the shipped
+# model and one with --output) shared one temporary file and wrote into each other's report.
+tmp_report="$(mktemp "$REPORT.XXXXXX")"
+trap 'rm -f "$tmp_report"' EXIT
+"$LM" train --output "$MODEL" "${samples[@]}" --cv 5 --progress none --quiet > "$tmp_report"
+chmod 644 "$tmp_report"
+mv "$tmp_report" "$REPORT"
 cat "$REPORT"
