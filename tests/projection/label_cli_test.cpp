@@ -20,6 +20,19 @@ namespace fs = std::filesystem;
 
 test::SimDrive Sim() { return test::CachedSimDrive(3, test::FastSimSettings()); }
 
+// (frame, landmark id) -> bbox and area of every annotation of one camera.
+std::map<std::pair<int, int>, std::string> Annotations(const fs::path& coco_file) {
+  const auto coco = nlohmann::json::parse(std::ifstream(coco_file));
+  std::map<std::int64_t, int> frame_of;
+  for (const auto& im : coco["images"]) frame_of[im["id"].get<std::int64_t>()] = im["frame"].get<int>();
+  std::map<std::pair<int, int>, std::string> out;
+  for (const auto& a : coco["annotations"]) {
+    out[{frame_of[a["image_id"].get<std::int64_t>()], a["landmark_id"].get<int>()}] =
+        a["bbox"].dump() + " " + a["area"].dump();
+  }
+  return out;
+}
+
 class LabelCli : public ::testing::Test {
  protected:
   // The map of the intact drive, built once per process (not below ScratchDir(): each call of
@@ -42,6 +55,17 @@ class LabelCli : public ::testing::Test {
                                      out.string(), "--no-overlays", "--progress", "none"};
     args.insert(args.end(), extra.begin(), extra.end());
     return test::RunCli(args);
+  }
+  // Frames 1-2 labelled alone must come out as they do when all frames are labelled.
+  void ExpectFramesOneToTwoAsInAllFrames(const fs::path& landmarks) {
+    const auto all = Label(Sim().drive, landmarks, dir_ / "all");
+    ASSERT_EQ(all.exit_code, 0) << all.err;
+    const auto some = Label(Sim().drive, landmarks, dir_ / "some", {"--frames", "1:2"});
+    ASSERT_EQ(some.exit_code, 0) << some.err;
+    auto expected = Annotations(dir_ / "all" / "coco" / "image_02.json");
+    std::erase_if(expected, [](const auto& kv) { return kv.first.first == 0; });
+    ASSERT_FALSE(expected.empty());
+    EXPECT_EQ(Annotations(dir_ / "some" / "coco" / "image_02.json"), expected);
   }
   void SetUp() override {
     ASSERT_FALSE(Sim().drive.empty());
@@ -72,31 +96,11 @@ TEST_F(LabelCli, ImageWithoutPoseIsSkippedAndListed) {
   for (const auto& im : coco["images"]) EXPECT_NE(im["frame"], 1);
 }
 
-// (frame, landmark id) -> bbox and area of every annotation of one camera.
-std::map<std::pair<int, int>, std::string> Annotations(const fs::path& coco_file) {
-  const auto coco = nlohmann::json::parse(std::ifstream(coco_file));
-  std::map<std::int64_t, int> frame_of;
-  for (const auto& im : coco["images"]) frame_of[im["id"].get<std::int64_t>()] = im["frame"].get<int>();
-  std::map<std::pair<int, int>, std::string> out;
-  for (const auto& a : coco["annotations"]) {
-    out[{frame_of[a["image_id"].get<std::int64_t>()], a["landmark_id"].get<int>()}] =
-        a["bbox"].dump() + " " + a["area"].dump();
-  }
-  return out;
-}
-
 TEST_F(LabelCli, FrameSelectionKeepsTheMapFrame) {
   // The drive's own ENU frame starts at its first selected fix; labelling frames 1-2 must still
   // place the landmarks where labelling all frames does (the poses follow the map's origin).
   const fs::path landmarks = Sim().ground_truth / "landmarks.json";
-  const auto all = Label(Sim().drive, landmarks, dir_ / "all");
-  ASSERT_EQ(all.exit_code, 0) << all.err;
-  const auto some = Label(Sim().drive, landmarks, dir_ / "some", {"--frames", "1:2"});
-  ASSERT_EQ(some.exit_code, 0) << some.err;
-  auto expected = Annotations(dir_ / "all" / "coco" / "image_02.json");
-  std::erase_if(expected, [](const auto& kv) { return kv.first.first == 0; });
-  ASSERT_FALSE(expected.empty());
-  EXPECT_EQ(Annotations(dir_ / "some" / "coco" / "image_02.json"), expected);
+  ExpectFramesOneToTwoAsInAllFrames(landmarks);
 }
 
 TEST_F(LabelCli, FrameSelectionKeepsTheFrameOfTheLandmarksWhenTheMapHasNoOrigin) {
@@ -107,14 +111,7 @@ TEST_F(LabelCli, FrameSelectionKeepsTheFrameOfTheLandmarksWhenTheMapHasNoOrigin)
   fs::copy_file(map_, bare);
   map_ = bare;
   const fs::path landmarks = Sim().ground_truth / "landmarks.json";
-  const auto all = Label(Sim().drive, landmarks, dir_ / "all");
-  ASSERT_EQ(all.exit_code, 0) << all.err;
-  const auto some = Label(Sim().drive, landmarks, dir_ / "some", {"--frames", "1:2"});
-  ASSERT_EQ(some.exit_code, 0) << some.err;
-  auto expected = Annotations(dir_ / "all" / "coco" / "image_02.json");
-  std::erase_if(expected, [](const auto& kv) { return kv.first.first == 0; });
-  ASSERT_FALSE(expected.empty());
-  EXPECT_EQ(Annotations(dir_ / "some" / "coco" / "image_02.json"), expected);
+  ExpectFramesOneToTwoAsInAllFrames(landmarks);
 
   // Neither has an origin: the frame is a guess, and the user is told which.
   auto plain = nlohmann::json::parse(std::ifstream(landmarks));
