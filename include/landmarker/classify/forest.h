@@ -26,8 +26,8 @@ namespace landmarker {
 /// for ~670 features, so every one is explicit here).
 struct ForestOptions {
   /// Trees in the forest [count]; more = smoother scores, larger model file. 100 left the
-  /// votes of borderline objects to the bootstrap draws: retraining on 0.2 % more samples
-  /// moved 4 of 28 real trees, and another seed moved held-out simulated tree F1 by 0.025. 300
+  /// votes of borderline objects to the bootstrap draws: retraining on 0.2 % more samples, or
+  /// with another seed, moved held-out simulated tree F1 by 0.025 and 2 of 8 real poles. 300
   /// costs a 3x larger model (2.8 MB) and training time.
   int trees = 300;
   /// Maximum depth of a tree [levels].
