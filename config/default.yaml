@@ -86,7 +86,7 @@ features:
 # min_sample_count to shrink it. Check every change with 'train --cv 5'.
 forest:
   # trees in the forest [count]; more gives smoother scores and a larger model file
-  trees: 300
+  trees: 100
   # maximum tree depth [levels]; OpenCV's default 5 underfits ~670 features
   max_depth: 20
   # nodes with fewer training samples are not split [count]; raise it to shrink the model and smooth scores

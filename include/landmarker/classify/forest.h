@@ -25,11 +25,8 @@ namespace landmarker {
 /// Random forest hyper-parameters (OpenCV's defaults, depth 5 and 50 trees, are far too small
 /// for ~670 features, so every one is explicit here).
 struct ForestOptions {
-  /// Trees in the forest [count]; more = smoother scores, larger model file. 100 left the
-  /// votes of borderline objects to the bootstrap draws: retraining on 0.2 % more samples, or
-  /// with another seed, moved held-out simulated tree F1 by 0.025 and 2 of 8 real poles. 300
-  /// costs a 3x larger model (2.8 MB) and training time.
-  int trees = 300;
+  /// Trees in the forest [count]; more = smoother scores, larger model file.
+  int trees = 100;
   /// Maximum depth of a tree [levels].
   int max_depth = 20;
   /// A node with fewer training samples is not split [count].
