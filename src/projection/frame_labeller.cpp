@@ -290,8 +290,9 @@ void ProcessLandmark(LandmarkFrame& lf, const LandmarkCloud& cloud, const Camera
   // not hulled. Narrower silhouettes are within a pixel of the fit's error, and the hull of the
   // points there is the better outline. The end sections stay hulled as well: the hull reaches
   // a little beyond the last points (squares, top rise), the cylinder's ends do not.
+  const bool has_sections = cloud.stem_section.size() == cloud.points.size();
   const auto on_drawn_stem = [&](std::uint32_t c) {
-    if (cloud.stem_section.size() != cloud.points.size()) return false;
+    if (!has_sections) return false;
     const int k = cloud.stem_section[c];
     if (k <= 0 || k + 1 >= static_cast<int>(stem.size())) return false;
     const Silhouette& s = stem[static_cast<std::size_t>(k)];
