@@ -175,18 +175,18 @@ std::optional<float> StemAxisDistance(const StemSection& s, const Eigen::Vector3
   return (p.head<2>() - axis).norm();
 }
 
-int StemSectionAt(const std::vector<StemSection>& stem, const Eigen::Vector3f& p, double margin_m) {
-  for (std::size_t k = 0; k < stem.size(); ++k) {
-    const auto d = StemAxisDistance(stem[k], p);
-    if (d && *d <= stem[k].radius + margin_m) return static_cast<int>(k);
-  }
-  return -1;
-}
-
 std::vector<int> StemSectionOf(const std::vector<StemSection>& stem,
                                const std::vector<Eigen::Vector3f>& points, double margin_m) {
   std::vector<int> section(points.size(), -1);
-  for (std::size_t i = 0; i < points.size(); ++i) section[i] = StemSectionAt(stem, points[i], margin_m);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    for (std::size_t k = 0; k < stem.size(); ++k) {
+      const auto d = StemAxisDistance(stem[k], points[i]);
+      if (d && *d <= stem[k].radius + margin_m) {
+        section[i] = static_cast<int>(k);
+        break;
+      }
+    }
+  }
   return section;
 }
 

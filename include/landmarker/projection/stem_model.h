@@ -55,9 +55,6 @@ std::vector<StemSection> FitStemModel(const std::vector<Eigen::Vector3f>& points
 /// Horizontal distance of p from the section's axis at p's height; none outside its height.
 std::optional<float> StemAxisDistance(const StemSection& section, const Eigen::Vector3f& p);
 
-/// The index of the section whose cylinder, widened by margin_m, holds p; -1 when none does.
-int StemSectionAt(const std::vector<StemSection>& stem, const Eigen::Vector3f& p, double margin_m);
-
 /// Per point, the index of the section whose cylinder, widened by margin_m, holds it; -1 for
 /// points off the stem (a crown, branches, a sign) and for points outside every section's
 /// height.
