@@ -82,11 +82,11 @@ features:
   esf_seed: 1
 
 # random forest training ('landmarker train'). More trees and depth fit better but
-# grow the model file (.yml.gz: about 2 KB per tree and 1000 samples); raise
+# grow the model file (.yml.gz: about 1.1 KB per tree and 1000 samples); raise
 # min_sample_count to shrink it. Check every change with 'train --cv 5'.
 forest:
   # trees in the forest [count]; more gives smoother scores and a larger model file
-  trees: 100
+  trees: 200
   # maximum tree depth [levels]; OpenCV's default 5 underfits ~670 features
   max_depth: 20
   # nodes with fewer training samples are not split [count]; raise it to shrink the model and smooth scores

@@ -25,8 +25,10 @@ namespace landmarker {
 /// Random forest hyper-parameters (OpenCV's defaults, depth 5 and 50 trees, are far too small
 /// for ~670 features, so every one is explicit here).
 struct ForestOptions {
-  /// Trees in the forest [count]; more = smoother scores, larger model file.
-  int trees = 100;
+  /// Trees in the forest [count]; more = smoother scores, larger model file. 100 trees left
+  /// held-out simulated pole F1 at 0.94 and moved it by about 0.01 with the training seed; 200
+  /// gave 0.958 (as 300 did) in a 1.9 MB model (300: 2.8 MB, over the repository's file limit).
+  int trees = 200;
   /// Maximum depth of a tree [levels].
   int max_depth = 20;
   /// A node with fewer training samples is not split [count].

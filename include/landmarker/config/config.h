@@ -71,7 +71,7 @@ struct Config {
               [&](FieldVisitor& s) { features.Visit(s); });
     v.Section("forest",
               "random forest training ('landmarker train'). More trees and depth fit better but\n"
-              "grow the model file (.yml.gz: about 2 KB per tree and 1000 samples); raise\n"
+              "grow the model file (.yml.gz: about 1.1 KB per tree and 1000 samples); raise\n"
               "min_sample_count to shrink it. Check every change with 'train --cv 5'.",
               [&](FieldVisitor& s) { forest.Visit(s); });
     v.Section("training",
