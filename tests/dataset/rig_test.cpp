@@ -246,6 +246,12 @@ TEST_F(SyntheticRig, ValidationErrorsNameFileAndKey) {
       {"  scans: scans\n", "  scans: ${LANDMARKER_TEST_UNSET_VARIABLE}/x.pcd\n",
        "LANDMARKER_TEST_UNSET_VARIABLE is not set"},
       {"rig: 1\n", "rig: 2\n", "rig: required schema version"},
+      // Names longer than a file name may be (found by fuzz_rig: they threw filesystem_error
+      // out of OpenRig instead of an InputError).
+      {"  scans: scans\n", "  scans: " + std::string(300, 'a') + "/x.pcd\n",
+       "a path it names cannot be read"},
+      {"rig: 1\n", "rig: 1\ndataset: {kind: kitti_raw, path: " + std::string(300, 'b') + "}\n",
+       "a path it names cannot be read"},
       {"    time_offset_ns: 5000000\n", "    distortion: {model: fisheye, coeffs: [0, 0, 0, 0]}\n",
        "'fisheye' is not supported"},
       {"    time_offset_ns: 5000000\n", "    distortion: {model: radtan, coeffs: [0, 0, 0]}\n",
