@@ -58,8 +58,9 @@ std::vector<fs::path> KittiPoseCandidates(const fs::path& sequence) {
   return {seq.parent_path().parent_path() / "poses" / (id + ".txt"), seq / "poses.txt"};
 }
 
+// A function-try-block: every std::filesystem error met on the way becomes an InputError.
 Drive OpenKittiOdometry(const fs::path& sequence, const DatasetOptions& dataset,
-                        const PoseOptions& pose_options) {
+                        const PoseOptions& pose_options) try {
   const FrameRange range = ParseFrameRange(dataset.frames, "dataset.frames");
   const CalibFile calib = CalibFile::Read(sequence / "calib.txt");
   const Eigen::Isometry3d cam0_from_lidar = calib.Transform3x4("Tr");
@@ -176,6 +177,8 @@ Drive OpenKittiOdometry(const fs::path& sequence, const DatasetOptions& dataset,
     drive.cameras.push_back(std::move(camera));
   }
   return drive;
+} catch (const fs::filesystem_error& e) {
+  throw detail::UnreadablePath(sequence, e);
 }
 
 }  // namespace landmarker

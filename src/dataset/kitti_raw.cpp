@@ -128,11 +128,12 @@ InsFix ParseOxtsLine(const std::string& line, const std::string& file) {
     throw InputError(file, fmt::format("latitude/longitude out of range: {} {}", v[0], v[1]));
   }
   // Garbage that parses as numbers would otherwise become infinite or NaN poses downstream.
-  if (std::abs(v[2]) > 1e5) throw InputError(file, fmt::format("altitude out of range: {} m", v[2]));
+  if (std::abs(v[2]) > 1e5)
+    throw InputError(file, fmt::format("altitude out of range: {} m", v[2]));
   for (int k = 3; k < 6; ++k) {
     if (std::abs(v[k]) > 4.0 * M_PI) {
-      throw InputError(file, fmt::format("OXTS value {} (roll/pitch/yaw) out of range: {} rad",
-                                         k + 1, v[k]));
+      throw InputError(
+          file, fmt::format("OXTS value {} (roll/pitch/yaw) out of range: {} rad", k + 1, v[k]));
     }
   }
   InsFix fix;
@@ -143,7 +144,9 @@ InsFix ParseOxtsLine(const std::string& line, const std::string& file) {
   return fix;
 }
 
-Drive OpenKittiRaw(const fs::path& input, const DatasetOptions& dataset, const PoseOptions& poses) {
+// A function-try-block: every std::filesystem error met on the way becomes an InputError.
+Drive OpenKittiRaw(const fs::path& input, const DatasetOptions& dataset,
+                   const PoseOptions& poses) try {
   const fs::path folder = ResolveDriveFolder(input, dataset.drive);
   const fs::path date_folder = folder.parent_path();
   const FrameRange range = ParseFrameRange(dataset.frames, "dataset.frames");
@@ -294,6 +297,8 @@ Drive OpenKittiRaw(const fs::path& input, const DatasetOptions& dataset, const P
     drive.cameras.push_back(std::move(camera));
   }
   return drive;
+} catch (const fs::filesystem_error& e) {
+  throw detail::UnreadablePath(input, e);
 }
 
 }  // namespace landmarker

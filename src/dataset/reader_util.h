@@ -1,6 +1,7 @@
 #pragma once
 // Helpers shared by the drive readers (not part of the public API).
 
+#include "landmarker/core/error.h"
 #include "landmarker/dataset/drive.h"
 
 #include <filesystem>
@@ -26,6 +27,12 @@ void DropImagesWithoutPose(const Trajectory& trajectory, CameraStream& camera,
 /// True if the whole sweep [start, end] of `frame` has poses; otherwise adds a skip entry.
 bool SweepHasPoses(const Trajectory& trajectory, const ScanFrame& frame, const std::string& stream,
                    std::vector<SkippedFrame>& skipped);
+
+/// The error for a std::filesystem error met while opening the drive that `source` names: a
+/// path the system cannot even look up (a name over NAME_MAX, a folder without permission) is
+/// bad input like a missing file, not a crash.
+Error UnreadablePath(const std::filesystem::path& source,
+                     const std::filesystem::filesystem_error& error);
 
 /// Resolves PointTimeSource from dataset.point_time and a reader's default.
 PointTimeSource ResolvePointTime(const std::string& option, PointTimeSource reader_default);

@@ -647,9 +647,7 @@ Drive OpenRig(const fs::path& input, const DatasetOptions& dataset, const PoseOp
   } catch (const YAML::Exception& e) {
     throw InputError(rig.file, fmt::format("malformed YAML value: {}", e.what()));
   } catch (const fs::filesystem_error& e) {
-    // A path the rig names that the system cannot even look up (a name over NAME_MAX, a
-    // folder without permission) is bad input like a missing file, not a crash.
-    throw InputError(rig.file, fmt::format("a path it names cannot be read: {}", e.what()));
+    throw detail::UnreadablePath(rig.file, e);
   }
 }
 

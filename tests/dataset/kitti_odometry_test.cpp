@@ -149,6 +149,20 @@ TEST_F(KittiOdometry, MissingPosesAreReported) {
   EXPECT_NE(ErrorOf([&] { OpenDrive(seq, options); }).find("not orthonormal"), std::string::npos);
 }
 
+// A sequence folder named with 254 characters exists, but the pose file named after it
+// (poses/<id>.txt) is over NAME_MAX: looking it up threw std::filesystem::filesystem_error, which
+// is no landmarker::Error, out of the reader.
+TEST(KittiOdometryPaths, APathTooLongToLookUpIsAnInputError) {
+  const fs::path seq = test::ScratchDir() / "dataset" / "sequences" / std::string(254, '7');
+  fs::create_directories(seq);
+  fs::create_directories(seq.parent_path().parent_path() / "poses");
+  std::ofstream(seq / "calib.txt") << "Tr: 1 0 0 0 0 1 0 0 0 0 1 0\n";
+  std::ofstream(seq / "times.txt") << "0.0\n0.1\n";
+  const std::string error = ErrorOf([&] { OpenKittiOdometry(seq, {}, {}); });
+  EXPECT_NE(error.find("a path it names cannot be read"), std::string::npos) << error;
+  EXPECT_EQ(error.rfind(seq.string(), 0), 0u) << error;  // names the sequence
+}
+
 TEST_F(KittiOdometry, CamerasFromProjectionMatrices) {
   const fs::path seq = MakeSequence();
   fs::create_directories(seq / "image_2");

@@ -306,6 +306,20 @@ TEST(KittiRaw, WrongImageSizeAndBadOxtsAreReported) {
   EXPECT_EQ(ScanIndices(OpenDrive(copy, unchecked, lenient)), (std::vector<int>{0, 1, 2, 4}));
 }
 
+// A drive folder name over NAME_MAX (with the kind given, so no detection step looks first):
+// looking up its streams threw std::filesystem::filesystem_error out of the reader.
+TEST(KittiRaw, APathTooLongToLookUpIsAnInputError) {
+  const fs::path input = test::ScratchDir() / std::string(300, 'd');
+  std::string error;
+  try {
+    OpenKittiRaw(input, {}, {});
+  } catch (const Error& e) {
+    error = e.what();
+  }
+  EXPECT_NE(error.find("a path it names cannot be read"), std::string::npos) << error;
+  EXPECT_EQ(error.rfind(input.string(), 0), 0u) << error;
+}
+
 TEST(KittiRaw, OxtsLineParser) {
   std::string line = "49.0 8.4 110.0 0.1 0.2 0.3";
   for (int i = 6; i < 30; ++i) line += " 0";
