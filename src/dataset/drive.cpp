@@ -8,11 +8,13 @@
 #include "landmarker/dataset/kitti_raw.h"
 #include "landmarker/dataset/rig.h"
 #include "landmarker/dataset/timestamps.h"
+#include "reader_util.h"
 
 #include <fmt/format.h>
 
 #include <cstring>
 #include <map>
+#include <system_error>
 #include <tuple>
 
 namespace landmarker {
@@ -25,9 +27,15 @@ const CameraStream* Drive::FindCamera(const std::string& camera_name) const {
   return nullptr;
 }
 
-std::string DetectDriveKind(const fs::path& input) {
+// A function-try-block: every std::filesystem error met on the way becomes an InputError.
+std::string DetectDriveKind(const fs::path& input) try {
   std::error_code ec;
-  if (!fs::exists(input, ec)) throw InputError(input.string(), "no such file or folder");
+  if (!fs::exists(input, ec)) {
+    // A name over NAME_MAX or a folder without permission is not "no such file".
+    if (ec && ec != std::errc::no_such_file_or_directory && ec != std::errc::not_a_directory)
+      throw InputError(input.string(), "cannot be looked up: " + ec.message());
+    throw InputError(input.string(), "no such file or folder");
+  }
   if (fs::is_regular_file(input)) {
     const std::string ext = input.extension().string();
     if (ext == ".yaml" || ext == ".yml") return "rig";
@@ -45,6 +53,8 @@ std::string DetectDriveKind(const fs::path& input) {
       input.string(),
       "cannot tell the drive kind: expected a KITTI raw drive (velodyne_points/, oxts/), a "
       "KITTI odometry sequence (calib.txt, times.txt, velodyne/) or a rig.yaml");
+} catch (const fs::filesystem_error& e) {
+  throw detail::UnreadablePath(input, e);
 }
 
 Drive OpenDrive(const fs::path& input, const DatasetOptions& dataset, const PoseOptions& poses) {

@@ -320,6 +320,20 @@ TEST(KittiRaw, APathTooLongToLookUpIsAnInputError) {
   EXPECT_EQ(error.rfind(input.string(), 0), 0u) << error;
 }
 
+// The same path given to OpenDrive to detect its kind said "no such file or folder", which is
+// not what is wrong with it.
+TEST(KittiRaw, DriveKindOfAPathTooLongToLookUpSaysWhy) {
+  const fs::path input = test::ScratchDir() / std::string(300, 'd');
+  std::string error;
+  try {
+    OpenDrive(input);
+  } catch (const Error& e) {
+    error = e.what();
+  }
+  EXPECT_NE(error.find("cannot be looked up: File name too long"), std::string::npos) << error;
+  EXPECT_EQ(error.rfind(input.string(), 0), 0u) << error;
+}
+
 TEST(KittiRaw, OxtsLineParser) {
   std::string line = "49.0 8.4 110.0 0.1 0.2 0.3";
   for (int i = 6; i < 30; ++i) line += " 0";
