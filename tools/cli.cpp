@@ -54,7 +54,11 @@ std::string ToolHelp() {
       "landmarker {} - turns LiDAR drives into labelled image datasets\n\n"
       "usage: landmarker <command> [options]\n\ncommands:\n",
       VersionString());
-  for (const auto& [name, spec] : Table()) text += fmt::format("  {:<13} {}\n", name, spec.summary);
+  std::size_t width = 0;  // the longest name sets the column, so no summary touches its name
+  for (const auto& entry : Table()) width = std::max(width, entry.first.size());
+  for (const auto& [name, spec] : Table()) {
+    text += fmt::format("  {:<{}} {}\n", name, width + 1, spec.summary);
+  }
   text +=
       "\nRun 'landmarker <command> --help' for the options of a command.\n"
       "Exit codes: 0 success, 1 runtime failure, 2 bad usage, configuration or input.\n";
