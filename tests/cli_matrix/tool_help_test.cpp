@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -67,6 +68,22 @@ TEST(ToolHelp, AMistypedCommandIsABadUsageWithASuggestion) {
   const test::CliResult none = RunCli({});
   EXPECT_EQ(none.exit_code, 2);
   EXPECT_NE(none.err.find("commands:"), std::string::npos) << none.err;
+}
+
+// fmt's version came out as the raw FMT_VERSION number (90100); each library reads as x.y[.z].
+TEST(ToolHelp, VersionNamesEachLibraryWithADottedVersion) {
+  const test::CliResult r = RunCli({"version"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::istringstream in(r.out);
+  std::string line;
+  int libraries = 0;
+  const std::regex dotted(R"(([A-Za-z][A-Za-z-]*|landmarker) [0-9]+(\.[0-9]+)+)");
+  while (std::getline(in, line)) {
+    EXPECT_TRUE(std::regex_match(line, dotted)) << line;
+    ++libraries;
+  }
+  EXPECT_GE(libraries, 7) << r.out;
+  EXPECT_NE(r.out.find("\nfmt "), std::string::npos) << r.out;
 }
 
 }  // namespace
