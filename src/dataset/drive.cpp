@@ -14,7 +14,6 @@
 
 #include <cstring>
 #include <map>
-#include <system_error>
 #include <tuple>
 
 namespace landmarker {
@@ -31,9 +30,9 @@ const CameraStream* Drive::FindCamera(const std::string& camera_name) const {
 std::string DetectDriveKind(const fs::path& input) try {
   std::error_code ec;
   if (!fs::exists(input, ec)) {
-    // A name over NAME_MAX or a folder without permission is not "no such file".
-    if (ec && ec != std::errc::no_such_file_or_directory && ec != std::errc::not_a_directory)
-      throw InputError(input.string(), "cannot be looked up: " + ec.message());
+    // exists() clears ec for a path that is not there; what is left (a name over NAME_MAX, a
+    // folder without permission) is not "no such file".
+    if (ec) throw InputError(input.string(), "cannot be looked up: " + ec.message());
     throw InputError(input.string(), "no such file or folder");
   }
   if (fs::is_regular_file(input)) {

@@ -128,12 +128,11 @@ InsFix ParseOxtsLine(const std::string& line, const std::string& file) {
     throw InputError(file, fmt::format("latitude/longitude out of range: {} {}", v[0], v[1]));
   }
   // Garbage that parses as numbers would otherwise become infinite or NaN poses downstream.
-  if (std::abs(v[2]) > 1e5)
-    throw InputError(file, fmt::format("altitude out of range: {} m", v[2]));
+  if (std::abs(v[2]) > 1e5) throw InputError(file, fmt::format("altitude out of range: {} m", v[2]));
   for (int k = 3; k < 6; ++k) {
     if (std::abs(v[k]) > 4.0 * M_PI) {
-      throw InputError(
-          file, fmt::format("OXTS value {} (roll/pitch/yaw) out of range: {} rad", k + 1, v[k]));
+      throw InputError(file, fmt::format("OXTS value {} (roll/pitch/yaw) out of range: {} rad",
+                                         k + 1, v[k]));
     }
   }
   InsFix fix;

@@ -14,8 +14,7 @@ namespace landmarker::detail {
 
 Error UnreadablePath(const std::filesystem::path& source,
                      const std::filesystem::filesystem_error& error) {
-  return InputError(source.string(),
-                    fmt::format("a path it names cannot be read: {}", error.what()));
+  return InputError(source.string(), fmt::format("a path it names cannot be read: {}", error.what()));
 }
 
 std::map<int, std::filesystem::path> ListNumberedFiles(const std::filesystem::path& folder,

@@ -18,16 +18,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-test::SimDrive Sim() {
-  return test::CachedSimDrive(3, test::FastSimSettings());
-}
+test::SimDrive Sim() { return test::CachedSimDrive(3, test::FastSimSettings()); }
 
 // (frame, landmark id) -> bbox and area of every annotation of one camera.
 std::map<std::pair<int, int>, std::string> Annotations(const fs::path& coco_file) {
   const auto coco = nlohmann::json::parse(std::ifstream(coco_file));
   std::map<std::int64_t, int> frame_of;
-  for (const auto& im : coco["images"])
-    frame_of[im["id"].get<std::int64_t>()] = im["frame"].get<int>();
+  for (const auto& im : coco["images"]) frame_of[im["id"].get<std::int64_t>()] = im["frame"].get<int>();
   std::map<std::pair<int, int>, std::string> out;
   for (const auto& a : coco["annotations"]) {
     out[{frame_of[a["image_id"].get<std::int64_t>()], a["landmark_id"].get<int>()}] =
@@ -53,9 +50,9 @@ class LabelCli : public ::testing::Test {
   }
   test::CliResult Label(const fs::path& drive, const fs::path& landmarks, const fs::path& out,
                         const std::vector<std::string>& extra = {}) {
-    std::vector<std::string> args = {
-        "label",       "--input",  drive.string(), "--landmarks",   landmarks.string(), "--map",
-        map_.string(), "--output", out.string(),   "--no-overlays", "--progress",       "none"};
+    std::vector<std::string> args = {"label", "--input", drive.string(), "--landmarks",
+                                     landmarks.string(), "--map", map_.string(), "--output",
+                                     out.string(), "--no-overlays", "--progress", "none"};
     args.insert(args.end(), extra.begin(), extra.end());
     return test::RunCli(args);
   }
@@ -92,8 +89,7 @@ TEST_F(LabelCli, ImageWithoutPoseIsSkippedAndListed) {
   const auto summary = nlohmann::json::parse(std::ifstream(out / "run_summary.json"));
   EXPECT_EQ(summary["frames_processed"], 4);
   int listed = 0;
-  for (const auto& s : summary["skipped"])
-    listed += s.dump().find("no OXTS file") != std::string::npos;
+  for (const auto& s : summary["skipped"]) listed += s.dump().find("no OXTS file") != std::string::npos;
   EXPECT_EQ(listed, 2) << summary["skipped"].dump();
   const auto coco = nlohmann::json::parse(std::ifstream(out / "coco" / "image_02.json"));
   ASSERT_EQ(coco["images"].size(), 2u);
@@ -162,15 +158,13 @@ TEST_F(LabelCli, CandidatesOfDetectAreDrawnUnderTheirClusterIdsWithNone) {
     EXPECT_EQ(c["id"], c["cluster_id"]);
     class_of[c["id"].get<int>()] = c["class"].get<std::string>();
   }
-  ASSERT_TRUE(std::any_of(class_of.begin(), class_of.end(),
-                          [](const auto& kv) { return kv.second == "none"; }));
+  ASSERT_TRUE(std::any_of(class_of.begin(), class_of.end(), [](const auto& kv) { return kv.second == "none"; }));
   const fs::path out = dir_ / "review";
   const auto r = Label(Sim().drive, det / "candidates.json", out);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto coco = nlohmann::json::parse(std::ifstream(out / "coco" / "image_02.json"));
   std::map<int, std::string> category;
-  for (const auto& c : coco["categories"])
-    category[c["id"].get<int>()] = c["name"].get<std::string>();
+  for (const auto& c : coco["categories"]) category[c["id"].get<int>()] = c["name"].get<std::string>();
   int none = 0;
   for (const auto& a : coco["annotations"]) {
     const int id = a["landmark_id"].get<int>();

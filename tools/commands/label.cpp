@@ -45,13 +45,11 @@ int RunLabel(Invocation& invocation) {
   const fs::path output = invocation.Require("--output");
   Config& config = invocation.config();
   if (auto v = invocation.Get("--mask-method")) {
-    if (*v != "hull" && *v != "points")
-      throw UsageError("--mask-method must be hull or points, got '" + *v + "'");
+    if (*v != "hull" && *v != "points") throw UsageError("--mask-method must be hull or points, got '" + *v + "'");
     config.projection.mask_method = *v;
   }
   if (auto v = invocation.Get("--mask-format")) {
-    if (*v != "polygon" && *v != "rle")
-      throw UsageError("--mask-format must be polygon or rle, got '" + *v + "'");
+    if (*v != "polygon" && *v != "rle") throw UsageError("--mask-format must be polygon or rle, got '" + *v + "'");
     config.labels.mask_format = *v;
   }
   if (invocation.Has("--yolo")) config.labels.yolo = true;
@@ -64,16 +62,14 @@ int RunLabel(Invocation& invocation) {
   }
   if (auto v = invocation.Get("--drive")) config.dataset.drive = *v;
   if (const auto problems = config.projection.Check(); !problems.empty()) {
-    throw ConfigError(
-        fmt::format("invalid configuration: projection.{}", fmt::join(problems, "; projection.")));
+    throw ConfigError(fmt::format("invalid configuration: projection.{}", fmt::join(problems, "; projection.")));
   }
   std::vector<std::pair<std::string, double>> seconds;
 
   // Inputs: landmarks, the drive, the map (given, beside the landmarks, or built).
   auto start = Clock::now();
   const LandmarkSet landmarks = ReadLandmarksJson(landmarks_path);
-  if (landmarks.landmarks.empty())
-    LogWarn("{}: no landmarks: the outputs will have no annotations", landmarks_path.string());
+  if (landmarks.landmarks.empty()) LogWarn("{}: no landmarks: the outputs will have no annotations", landmarks_path.string());
   fs::path map_path;
   if (auto v = invocation.Get("--map")) {
     map_path = *v;
@@ -98,10 +94,9 @@ int RunLabel(Invocation& invocation) {
     const std::string first_fix = config.dataset.frames.empty()
                                       ? std::string("the drive's first fix")
                                       : "the first fix of --frames " + config.dataset.frames;
-    LogWarn(
-        "neither {} nor {} has a geodetic origin: the map frame is taken to start at {} (as "
-        "build-map does); set poses.origin if the map was built from other frames",
-        landmarks_path.string(), map_path.string(), first_fix);
+    LogWarn("neither {} nor {} has a geodetic origin: the map frame is taken to start at {} (as "
+            "build-map does); set poses.origin if the map was built from other frames",
+            landmarks_path.string(), map_path.string(), first_fix);
   }
   drive.lidar.read.shift_threshold = config.io.shift_threshold;
   LogInfo("{}", DescribeDrive(drive));
@@ -113,8 +108,7 @@ int RunLabel(Invocation& invocation) {
     map_name = fs::exists(MapJsonOf(map_path)) ? MapJsonOf(map_path).string() : map_path.string();
     LogInfo("map {}: {} points", map_path.string(), map.size());
   } else {
-    LogInfo("no --map and no map.pcd beside {}: building the map from the drive",
-            landmarks_path.string());
+    LogInfo("no --map and no map.pcd beside {}: building the map from the drive", landmarks_path.string());
     map = BuildMap(drive, config.mapping).map;
     map_origin = drive.origin;
     map_name = "the map built from " + drive.source.string();
@@ -122,8 +116,8 @@ int RunLabel(Invocation& invocation) {
   CheckSameMapFrame(landmarks_path.string(), landmarks.origin, map_name, map_origin);
   std::optional<PointCloud> clusters;
   const fs::path clusters_path = landmarks_path.parent_path() / "clusters.pcd";
-  if (fs::exists(clusters_path) && (config.projection.landmark_points == "auto" ||
-                                    config.projection.landmark_points == "clusters")) {
+  if (fs::exists(clusters_path) &&
+      (config.projection.landmark_points == "auto" || config.projection.landmark_points == "clusters")) {
     clusters = ReadCloud(clusters_path, config.io);
     LogInfo("landmark points from {}", clusters_path.string());
   }
@@ -137,8 +131,7 @@ int RunLabel(Invocation& invocation) {
       BuildLandmarkScene(landmarks, map, index, clusters ? &*clusters : nullptr, config.projection);
   seconds.emplace_back("landmark_points", SecondsSince(start));
   LogInfo("map index: {} points in {} cells, median footprint {:.3f} m; {} landmarks ({} points)",
-          index.size(), index.cells.size(), index.median_footprint, scene.landmarks.size(),
-          scene.source);
+          index.size(), index.cells.size(), index.median_footprint, scene.landmarks.size(), scene.source);
 
   const LabelJob job = MakeLabelJob(drive, config.labels.cameras);
   if (std::error_code ec; !fs::create_directories(output, ec) && ec) {
@@ -163,25 +156,20 @@ const bool kRegistered = Register({
     .name = "label",
     .summary = "project map landmarks into the camera images: COCO, YOLO, overlays",
     .description =
-        "For every image of the selected cameras with a pose at its exposure time, renders a "
-        "depth\n"
+        "For every image of the selected cameras with a pose at its exposure time, renders a depth\n"
         "buffer of the whole map, keeps the visible part of each landmark and writes its mask\n"
-        "(COCO polygons or RLE), box, distance and visibility. The map is --map, else map.pcd "
-        "beside\n"
+        "(COCO polygons or RLE), box, distance and visibility. The map is --map, else map.pcd beside\n"
         "the landmarks file, else built from the drive; landmark points come from clusters.pcd\n"
-        "beside the landmarks (detect's output), else from the map (see "
-        "projection.landmark_points).\n"
+        "beside the landmarks (detect's output), else from the map (see projection.landmark_points).\n"
         "Outputs in DIR: coco/<camera>.json (file_name relative to the drive folder),\n"
         "overlays/<camera>/*.png, yolo/ (with --yolo), run_summary.json, config.yaml.\n"
         "Images whose size differs from the calibration stop the run (dataset.check_image_size;\n"
         "with the check off they are skipped and listed). Options: config sections 'projection'\n"
         "and 'labels'.",
-    .options = {{"--input", "DRIVE",
-                 "the drive (KITTI raw/odometry folder or rig.yaml) (required)"},
+    .options = {{"--input", "DRIVE", "the drive (KITTI raw/odometry folder or rig.yaml) (required)"},
                 {"--landmarks", "FILE", "landmarks.json from detect or ground truth (required)"},
                 {"--output", "DIR", "output folder (required)"},
-                {"--map", "FILE",
-                 "the map the landmarks were found in (default: map.pcd beside them)"},
+                {"--map", "FILE", "the map the landmarks were found in (default: map.pcd beside them)"},
                 {"--cameras", "A,B", "camera streams to label (default: all; labels.cameras)"},
                 {"--frames", "A:B[:S]", "frames A..B inclusive, every S-th (default: all)"},
                 {"--drive", "NNNN", "KITTI raw drive when --input is a date folder"},
