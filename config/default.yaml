@@ -484,6 +484,8 @@ projection:
   grow_reach_m: 3.0
   # growth: largest gap between connected map points [m]
   grow_step_m: 0.2
+  # growth: ... at least this times the landmark's distance from the nearest LiDAR position of the map's scans (a far landmark's points lie as far apart as the scan lines there: 0.011 = 1.5 line gaps of a 64-line LiDAR; 16 lines: about 0.05); 0 = grow_step_m everywhere [m/m]
+  grow_step_per_range: 0.011
   # growth: only into points this high above the landmark's base or the level ground around it, where lower (keeps ground, hedges, cars and weeds out) [m]
   grow_min_height_m: 1.5
   # growth also starts from the fitted stem's surface and passes planar points near it (branches leaving the trunk's unseen side)

@@ -12,6 +12,7 @@
 #include "landmarker/pipeline/detect_outputs.h"
 #include "landmarker/projection/label_run.h"
 #include "landmarker/projection/landmark_points.h"
+#include "landmarker/projection/scan_positions.h"
 #include "landmarker/projection/map_index.h"
 
 #include <fmt/format.h>
@@ -117,7 +118,8 @@ RunResult RunDrive(const fs::path& input, const fs::path& output, const Config& 
   const PointCloud clusters = ClusterCloud(map, detected);
   if (projection.landmark_points == "auto") projection.landmark_points = "clusters";
   const MapIndex index = BuildMapIndex(map, projection);
-  const LandmarkScene scene = BuildLandmarkScene(landmarks, map, index, &clusters, projection);
+  const LandmarkScene scene =
+      BuildLandmarkScene(landmarks, map, index, &clusters, projection, ScanPositions(drive, map));
   result.seconds.emplace_back("label_setup", SecondsSince(stage_start));
   LabelRunSummary summary = LabelDrive(job, index, scene, output, projection, config.labels);
   summary.seconds.insert(summary.seconds.begin(), result.seconds.begin(), result.seconds.end());

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <unordered_map>
 #include <unordered_set>
@@ -83,13 +84,26 @@ bool NearStem(const std::vector<StemSection>& stem, const Eigen::Vector3f& p) {
   return false;
 }
 
+// The growth step of one landmark: step_m, or longer where the LiDAR was never near it. Scan
+// lines lie a fixed angle apart, so far from every scan position a branch's points do too
+// (simulated drive 2: tree GT 27, 48 m from the nearest scan, has its low branch's map points
+// 0.3-0.55 m apart).
+float StepFor(const Landmark& landmark, const std::vector<Eigen::Vector3d>& scan_positions,
+              const GrowthOptions& o) {
+  if (scan_positions.empty() || o.step_per_range <= 0.0) return static_cast<float>(o.step_m);
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const auto& s : scan_positions) {
+    nearest = std::min(nearest, (s.head<2>() - landmark.base.head<2>()).norm());
+  }
+  return static_cast<float>(std::max(o.step_m, o.step_per_range * nearest));
+}
+
 // The map points (indices into index.points) one landmark grows into.
 std::vector<std::uint32_t> GrowOne(const LandmarkCloud& cloud, const Landmark& landmark,
                                    const MapIndex& index,
                                    const std::unordered_set<std::uint64_t>& owned,
-                                   const GrowthOptions& o) {
-  const float step = static_cast<float>(o.step_m);
-  const int hops = static_cast<int>(std::ceil(o.reach_m / o.step_m - 1e-9));
+                                   const GrowthOptions& o, float step) {
+  const int hops = static_cast<int>(std::ceil(o.reach_m / step - 1e-9));
   const Eigen::Vector3f pad = Eigen::Vector3f::Constant(static_cast<float>(o.reach_m));
   const Eigen::Vector3f lo = cloud.lo - pad, hi = cloud.hi + pad;
   float floor_z = static_cast<float>(landmark.base.z());
@@ -150,7 +164,8 @@ std::vector<std::uint32_t> GrowOne(const LandmarkCloud& cloud, const Landmark& l
 }  // namespace
 
 void GrowLandmarkClouds(std::vector<LandmarkCloud>& clouds, const std::vector<Landmark>& landmarks,
-                        const MapIndex& index, const GrowthOptions& options) {
+                        const MapIndex& index, const GrowthOptions& options,
+                        const std::vector<Eigen::Vector3d>& scan_positions) {
   if (options.reach_m <= 0.0 || options.step_m <= 0.0) return;
   std::unordered_set<std::uint64_t> owned;
   for (const auto& cloud : clouds) {
@@ -160,7 +175,8 @@ void GrowLandmarkClouds(std::vector<LandmarkCloud>& clouds, const std::vector<La
 #pragma omp parallel for schedule(dynamic, 1)
   for (std::size_t k = 0; k < clouds.size(); ++k) {
     if (clouds[k].points.empty() || clouds[k].source == "labels") continue;
-    grown[k] = GrowOne(clouds[k], landmarks[k], index, owned, options);
+    grown[k] = GrowOne(clouds[k], landmarks[k], index, owned, options,
+                       StepFor(landmarks[k], scan_positions, options));
   }
   for (std::size_t k = 0; k < clouds.size(); ++k) {
     LandmarkCloud& cloud = clouds[k];

@@ -252,7 +252,8 @@ std::size_t CountNonEmpty(const std::vector<LandmarkCloud>& clouds) {
 
 LandmarkScene BuildLandmarkScene(const LandmarkSet& set, const PointCloud& map,
                                  const MapIndex& index, const PointCloud* clusters,
-                                 const ProjectionOptions& options) {
+                                 const ProjectionOptions& options,
+                                 const std::vector<Eigen::Vector3d>& scan_positions) {
   LandmarkScene scene;
   // Landmark coordinates: map frame = local + map_offset; the cloud's local = map - origin.
   const Eigen::Vector3d to_cloud = set.map_offset - map.origin;
@@ -300,12 +301,13 @@ LandmarkScene BuildLandmarkScene(const LandmarkSet& set, const PointCloud& map,
   GrowthOptions growth;
   growth.reach_m = options.grow_reach_m;
   growth.step_m = options.grow_step_m;
+  growth.step_per_range = options.grow_step_per_range;
   growth.min_height_m = options.grow_min_height_m;
   growth.from_stem = options.grow_from_stem;
   // Points [own, grown_end) of each cloud are the grown ones (stem fill appends after them).
   std::vector<std::size_t> own(clouds.size()), grown_end(clouds.size());
   for (std::size_t k = 0; k < clouds.size(); ++k) own[k] = clouds[k].points.size();
-  GrowLandmarkClouds(clouds, scene.landmarks, index, growth);
+  GrowLandmarkClouds(clouds, scene.landmarks, index, growth, scan_positions);
   for (std::size_t k = 0; k < clouds.size(); ++k) grown_end[k] = clouds[k].points.size();
   // After growth: the stem's extra points must not let a pole grow into a tree beside it.
   for (std::size_t k = 0; options.stem_fill && k < stems.size(); ++k) {

@@ -1,7 +1,8 @@
 // Known answers of landmark point growth (projection.grow_*) through BuildLandmarkScene: a tree
 // given by its trunk (as a landmarks.json from a survey or from labels would give it) grows into
 // its branch and crown as far as the reach; the ground, a car parked against the trunk, a facade
-// behind a pole and other landmarks' points stay out; labelled landmarks do not grow.
+// behind a pole and other landmarks' points stay out; labelled landmarks do not grow; a
+// landmark far from every scan position steps as far as the scan lines lie apart there.
 #include "landmarker/projection/landmark_points.h"
 #include "mini_world.h"
 
@@ -274,6 +275,84 @@ TEST(LandmarkGrowth, TheStemIsFittedWithoutTheGrownPoints) {
     EXPECT_EQ(a[k].bottom, b[k].bottom);
     EXPECT_EQ(a[k].top, b[k].top);
     EXPECT_EQ(a[k].radius, b[k].radius);
+  }
+}
+
+// A tree 40 m from the street: trunk and a crown of leaf clumps. Scan lines 0.43 deg apart lie
+// 0.3 m apart there, so most clumps are hit by one line, further than 0.2 m from the next.
+struct FarTree {
+  PointCloud map;
+  LandmarkSet landmarks;
+  std::vector<Eigen::Vector3d> scan_positions;
+  std::size_t crown_in_map = 0;  // the tree's map points above the trunk
+};
+
+constexpr float kCrownFrom = 3.1f;  // [m] above the ground: the crown, not the trunk
+
+FarTree MakeFarTree(const Eigen::Vector3d& base) {
+  MiniWorld w;
+  w.AddGround();
+  w.AddCylinder(base, 0.2, 3.0, kTree);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (int n = 0; n < 60;) {
+    const Eigen::Vector3d d(unit(rng), unit(rng), unit(rng));
+    if (d.norm() > 1.0) continue;
+    const Eigen::Vector3d offset = Eigen::Vector3d(1.2, 1.2, 1.0).cwiseProduct(d);
+    w.AddSphere(base + Eigen::Vector3d(0, 0, 4.2) + offset, 0.15, kTree);
+    ++n;
+  }
+  FarTree t;
+  for (double x : {0.0, 2.0}) {
+    t.scan_positions.emplace_back(x, 0.0, 1.73);
+    w.Scan(t.scan_positions.back(), -8, 8, 0.08, -3, 6, 0.43, 80.0, t.map);
+  }
+  Landmark tree = TreeByItsTrunk(3.0, 1.5);
+  tree.base = base;
+  tree.centroid = base + Eigen::Vector3d(0, 0, 1.5);
+  t.landmarks.landmarks = {tree};
+  for (std::size_t i = 0; i < t.map.size(); ++i) {
+    t.crown_in_map += InstanceOf(t.map, i) == kTree && t.map.points[i].z() > kCrownFrom;
+  }
+  return t;
+}
+
+std::size_t CrownPoints(const LandmarkCloud& cloud) {
+  std::size_t n = 0;
+  for (const auto& p : cloud.points) n += p.z() > kCrownFrom ? 1 : 0;
+  return n;
+}
+
+TEST(LandmarkGrowth, AFarLandmarkStepsAsFarAsTheScanLinesLieApart) {
+  const FarTree t = MakeFarTree({40, 0, 0});
+  ASSERT_GT(t.crown_in_map, 100u);
+  ProjectionOptions o = Cylinder(3.0);
+  const MapIndex index = BuildMapIndex(t.map, o);
+  // Without scan positions (or with grow_step_per_range 0) the step is 0.2 m.
+  const LandmarkScene fixed = BuildLandmarkScene(t.landmarks, t.map, index, nullptr, o);
+  const LandmarkScene scaled =
+      BuildLandmarkScene(t.landmarks, t.map, index, nullptr, o, t.scan_positions);
+  o.grow_step_per_range = 0.0;
+  const LandmarkScene off =
+      BuildLandmarkScene(t.landmarks, t.map, index, nullptr, o, t.scan_positions);
+  EXPECT_EQ(CrownPoints(off.clouds[0]), CrownPoints(fixed.clouds[0]));
+  // 0 and 207 of the crown's 307 map points (the rest: clumps no scan line links to the others).
+  EXPECT_LE(CrownPoints(fixed.clouds[0]), 0.1 * static_cast<double>(t.crown_in_map));
+  EXPECT_GE(CrownPoints(scaled.clouds[0]), 0.5 * static_cast<double>(t.crown_in_map));
+  for (int id : InstancesOf(t.map, scaled.clouds[0].points)) EXPECT_EQ(id, kTree);
+}
+
+TEST(LandmarkGrowth, ALandmarkNearTheScansKeepsTheFixedStep) {
+  // The street's scans stand 2-10 m from its landmarks: 0.011 x that is below 0.2 m.
+  const Street s = MakeStreet();
+  const ProjectionOptions o = Cylinder(3.0);
+  const MapIndex index = BuildMapIndex(s.map, o);
+  const std::vector<Eigen::Vector3d> scans = {{2.0, 1.0, 1.73}, {5.0, 1.0, 1.73}, {8.0, 1.0, 1.73}};
+  const LandmarkScene without = BuildLandmarkScene(s.landmarks, s.map, index, nullptr, o);
+  const LandmarkScene with = BuildLandmarkScene(s.landmarks, s.map, index, nullptr, o, scans);
+  ASSERT_EQ(with.clouds.size(), without.clouds.size());
+  for (std::size_t k = 0; k < with.clouds.size(); ++k) {
+    EXPECT_EQ(with.clouds[k].points, without.clouds[k].points);
   }
 }
 

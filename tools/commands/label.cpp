@@ -11,6 +11,7 @@
 #include "landmarker/pipeline/detect_outputs.h"
 #include "landmarker/projection/label_run.h"
 #include "landmarker/projection/landmark_points.h"
+#include "landmarker/projection/scan_positions.h"
 #include "landmarker/projection/map_index.h"
 
 #include <fmt/format.h>
@@ -128,7 +129,8 @@ int RunLabel(Invocation& invocation) {
   seconds.emplace_back("map_index", SecondsSince(start));
   start = Clock::now();
   const LandmarkScene scene =
-      BuildLandmarkScene(landmarks, map, index, clusters ? &*clusters : nullptr, config.projection);
+      BuildLandmarkScene(landmarks, map, index, clusters ? &*clusters : nullptr, config.projection,
+                         ScanPositions(drive, map));
   seconds.emplace_back("landmark_points", SecondsSince(start));
   LogInfo("map index: {} points in {} cells, median footprint {:.3f} m; {} landmarks ({} points)",
           index.size(), index.cells.size(), index.median_footprint, scene.landmarks.size(), scene.source);

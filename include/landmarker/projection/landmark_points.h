@@ -44,10 +44,13 @@ struct LandmarkScene {
   int fallbacks = 0;                    ///< landmarks that fell back to the cylinder rule
 };
 
-/// Gathers the landmark points. `clusters` may be null (no clusters.pcd). Throws ConfigError for
-/// landmark_points = clusters without a clusters cloud or = labels without map labels.
+/// Gathers the landmark points. `clusters` may be null (no clusters.pcd). `scan_positions`:
+/// where the LiDAR stood while it scanned the map (ScanPositions); empty: unknown, and growth
+/// keeps grow_step_m for every landmark. Throws ConfigError for landmark_points = clusters
+/// without a clusters cloud or = labels without map labels.
 LandmarkScene BuildLandmarkScene(const LandmarkSet& set, const PointCloud& map,
                                  const MapIndex& index, const PointCloud* clusters,
-                                 const ProjectionOptions& options = {});
+                                 const ProjectionOptions& options = {},
+                                 const std::vector<Eigen::Vector3d>& scan_positions = {});
 
 }  // namespace landmarker

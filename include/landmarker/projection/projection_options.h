@@ -162,6 +162,11 @@ struct ProjectionOptions {
   double grow_reach_m = 3.0;
   /// Growth: largest gap between connected map points [m].
   double grow_step_m = 0.2;
+  /// Growth: ... at least this times the landmark's distance from the nearest position of the
+  /// LiDAR while it scanned the map (scan lines lie a fixed angle apart, so a far landmark's
+  /// points lie further apart: 0.011 is 1.5 line gaps of a 64-line LiDAR, 0.43 deg; a
+  /// 16-line one with 2 deg wants about 0.05); 0 = grow_step_m everywhere [m/m].
+  double grow_step_per_range = 0.011;
   /// Growth: grown points stand at least this high above the landmark's base (or the level
   /// ground around it, where lower) [m].
   double grow_min_height_m = 1.5;
@@ -286,6 +291,12 @@ struct ProjectionOptions {
             Bounds{0.0, 20.0});
     v.Field("grow_step_m", grow_step_m, "growth: largest gap between connected map points [m]",
             Bounds{0.01, 2.0});
+    v.Field("grow_step_per_range", grow_step_per_range,
+            "growth: ... at least this times the landmark's distance from the nearest LiDAR "
+            "position of the map's scans (a far landmark's points lie as far apart as the scan "
+            "lines there: 0.011 = 1.5 line gaps of a 64-line LiDAR; 16 lines: about 0.05); "
+            "0 = grow_step_m everywhere [m/m]",
+            Bounds{0.0, 0.2});
     v.Field("grow_min_height_m", grow_min_height_m,
             "growth: only into points this high above the landmark's base or the level ground "
             "around it, where lower (keeps ground, hedges, cars and weeds out) [m]",

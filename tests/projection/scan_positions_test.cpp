@@ -1,0 +1,60 @@
+// Where the LiDAR stood for a map's scans: the poses of the scans the map holds points of (all
+// scans for a map without a source channel), LiDAR mounting applied, in the map's local
+// coordinates; scans without a pose are left out.
+#include "landmarker/projection/scan_positions.h"
+
+#include <gtest/gtest.h>
+
+namespace landmarker {
+namespace {
+
+constexpr std::int64_t kTenthSecond = 100'000'000;
+
+// The body drives along x at 10 m/s; the LiDAR sits 0.5 m ahead of it and 1.7 m up. Scans 10-12
+// have poses, scan 13 comes long after the last pose sample.
+Drive DriveAlongX() {
+  Drive drive;
+  for (int k = 0; k < 3; ++k) {
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.translation() = Eigen::Vector3d(k, 0, 0);
+    drive.trajectory.Add(k * kTenthSecond, pose);
+  }
+  drive.body_from_lidar.translation() = Eigen::Vector3d(0.5, 0, 1.7);
+  for (int k = 0; k < 4; ++k) {
+    ScanFrame scan;
+    scan.index = 10 + k;
+    scan.stamp_ns = k < 3 ? k * kTenthSecond : 20 * kTenthSecond;
+    drive.scans.push_back(scan);
+  }
+  return drive;
+}
+
+TEST(ScanPositions, AreThePosesOfTheScansTheMapHoldsInItsLocalCoordinates) {
+  PointCloud map;
+  map.points = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}};
+  map.source = {12, 10, 12};
+  map.origin = Eigen::Vector3d(1, 0, 0);
+  const auto positions = ScanPositions(DriveAlongX(), map);
+  ASSERT_EQ(positions.size(), 2u);
+  EXPECT_TRUE(positions[0].isApprox(Eigen::Vector3d(-0.5, 0, 1.7)));
+  EXPECT_TRUE(positions[1].isApprox(Eigen::Vector3d(1.5, 0, 1.7)));
+}
+
+TEST(ScanPositions, AMapWithoutSourcesTakesEveryScanWithAPose) {
+  PointCloud map;
+  map.points = {{0, 0, 0}};
+  const auto positions = ScanPositions(DriveAlongX(), map);
+  ASSERT_EQ(positions.size(), 3u);  // scan 13 has no pose
+  EXPECT_TRUE(positions[2].isApprox(Eigen::Vector3d(2.5, 0, 1.7)));
+}
+
+TEST(ScanPositions, NoScansGiveNoPositions) {
+  PointCloud map;
+  map.points = {{0, 0, 0}};
+  map.source = {0};
+  EXPECT_TRUE(ScanPositions(Drive{}, map).empty());
+  EXPECT_TRUE(ScanPositions(DriveAlongX(), map).empty());  // scan 0 is not the drive's
+}
+
+}  // namespace
+}  // namespace landmarker
