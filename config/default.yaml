@@ -314,6 +314,10 @@ detect:
   stem_max_rms: 0.03
   # stem position: largest ratio of the circle's diameter to the cluster's cross-section diameter [-]
   stem_max_width_ratio: 1.5
+  # a landmark standing within the fitted stem circle of one with more points is a piece of it (a trunk split into the sides seen from two places), not a landmark
+  drop_stem_pieces: true
+  # stem pieces: margin around the stem circle [m]
+  stem_piece_margin_m: 0.1
 
 # ground truth from per-point semantic labels (landmarker gt-from-labels): pole and sign
 # points clustered into poles, trunk points into trees (with their crown for the height).

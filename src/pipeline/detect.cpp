@@ -100,6 +100,29 @@ void DecideByForest(const PointCloud& map, const DetectionOptions& options,
   }
 }
 
+struct PlacedLandmark {
+  Landmark landmark;
+  std::size_t cluster = 0;  // index into the segmentation's clusters
+  bool on_stem = false;     // placed on its fitted stem circle (diameter = the stem's)
+};
+
+// drop_stem_pieces: a landmark standing in the fitted stem of one with more points is a piece
+// of it (simulated drive 11: two trees 0.02 m apart, one trunk's two sides; drive 3: a 1.8 m
+// "pole" 0.22 m from the axis of a 0.43 m trunk).
+void MarkStemPieces(const std::vector<PlacedLandmark>& placed, const DetectOptions& o,
+                    std::vector<ClusterDecision>& decisions) {
+  for (const PlacedLandmark& piece : placed) {
+    for (const PlacedLandmark& stem : placed) {
+      if (!stem.on_stem || stem.landmark.num_points <= piece.landmark.num_points) continue;
+      const double apart = (piece.landmark.base.head<2>() - stem.landmark.base.head<2>()).norm();
+      if (apart <= 0.5 * stem.landmark.diameter + o.stem_piece_margin_m) {
+        decisions[piece.cluster].piece_of = stem.landmark.cluster_id;
+        break;
+      }
+    }
+  }
+}
+
 }  // namespace
 
 std::vector<std::string> DetectionOptions::Check() {
@@ -141,6 +164,7 @@ DetectionResult DetectLandmarks(const PointCloud& map, const DetectionOptions& o
 
   result.landmarks.frame = result.candidates.frame = "map";
   result.landmarks.map_offset = result.candidates.map_offset = map.origin;
+  std::vector<PlacedLandmark> placed;
   for (std::size_t c = 0; c < result.decisions.size(); ++c) {
     const ClusterDecision& d = result.decisions[c];
     if (!d.candidate && d.class_index < 0) continue;
@@ -154,21 +178,27 @@ DetectionResult DetectLandmarks(const PointCloud& map, const DetectionOptions& o
     l.diameter = g.diameter;
     l.num_points = g.num_points;
     l.cluster_id = d.cluster_id;
+    bool on_stem = false;
     if (options.detect.stem_position) {
       if (const auto stem = StemOf(map, result.segmentation.clusters[c], options.detect)) {
         l.centroid.head<2>() = stem->centre;
         l.base.head<2>() = stem->centre;
         l.diameter = stem->diameter;
+        on_stem = true;
       }
     }
     if (d.candidate) {
       result.candidates.landmarks.push_back(l);
       result.candidates.landmarks.back().id = d.cluster_id;
     }
-    if (d.class_index >= 0) {
-      l.id = static_cast<int>(result.landmarks.landmarks.size()) + 1;
-      result.landmarks.landmarks.push_back(l);
-    }
+    if (d.class_index >= 0) placed.push_back({l, c, on_stem});
+  }
+  if (options.detect.drop_stem_pieces) MarkStemPieces(placed, options.detect, result.decisions);
+  for (const PlacedLandmark& p : placed) {
+    if (result.decisions[p.cluster].piece_of != 0) continue;
+    Landmark l = p.landmark;
+    l.id = static_cast<int>(result.landmarks.landmarks.size()) + 1;
+    result.landmarks.landmarks.push_back(l);
   }
   result.seconds_total = SecondsSince(start);
   return result;

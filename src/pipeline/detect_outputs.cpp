@@ -18,8 +18,11 @@ std::string ClusterCsv(const DetectionResult& result) {
     const ClusterDecision& d = result.decisions[c];
     const ClusterGeometry& g = result.segmentation.clusters[c].geometry;
     const double linearity = g.eigenvalues[0] > 0 ? (g.eigenvalues[0] - g.eigenvalues[1]) / g.eigenvalues[0] : 0.0;
-    const char* status = d.by_rules ? "rule_pole" : d.class_index >= 0 ? "classified" : (!d.candidate ? "filtered"
-                                                              : (result.method == "rules" ? "rejected" : "classified"));
+    const char* status = d.piece_of != 0 ? "stem_piece"
+                         : d.by_rules      ? "rule_pole"
+                         : d.class_index >= 0 ? "classified"
+                         : !d.candidate ? "filtered"
+                         : (result.method == "rules" ? "rejected" : "classified");
     text += fmt::format(
         "{},{},{:.3f},{},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},"
         "{:.2f},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{},{},{},{}\n",

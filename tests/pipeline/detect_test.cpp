@@ -198,6 +198,61 @@ TEST(Detect, CandidatesAreEveryClusterTheForestJudgedWithItsDecision) {
             static_cast<long>(judged.size()) - 1);
 }
 
+// Ground and a 5 m trunk of radius 0.25 m at (-2, 1) seen from two places: its front over
+// 100 deg, its back over 60 deg up to 2 m, 0.38 m apart at the closest, beyond the clustering
+// tolerance: two clusters of one trunk (simulated drive 3 has such a pair).
+PointCloud TrunkSeenFromTwoSides() {
+  PointCloud map;
+  test::AddPlane(map.points, -8, 8, -8, 8, 0.0, 0.08, 0.01, 1);
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> noise(-0.005, 0.005);
+  for (double z = 0.05; z < 5.0; z += 0.05) {
+    for (double deg = -50.0; deg <= 210.0 + 1e-9; deg += 5.0) {
+      if (deg > 50.0 && (deg < 150.0 || z > 2.0)) continue;
+      const double a = deg * M_PI / 180.0, r = 0.25 + noise(rng);
+      map.points.emplace_back(-2.0 + r * std::cos(a), 1.0 + r * std::sin(a), z);
+    }
+  }
+  return map;
+}
+
+TEST(Detect, APieceOfATrunkStandingInItsStemIsNoLandmarkOfItsOwn) {
+  const PointCloud map = TrunkSeenFromTwoSides();
+  const ForestModel pole = ForestThatAlwaysSays(1);
+  DetectionOptions options;
+  options.detect.drop_stem_pieces = false;
+  const DetectionResult both = DetectLandmarks(map, options, &pole);
+  ASSERT_EQ(both.segmentation.clusters.size(), 2u);
+  ASSERT_EQ(both.landmarks.landmarks.size(), 2u);  // the two sides, each a landmark
+  options.detect.drop_stem_pieces = true;
+  const DetectionResult one = DetectLandmarks(map, options, &pole);
+  ASSERT_EQ(one.landmarks.landmarks.size(), 1u);
+  const Landmark& trunk = one.landmarks.landmarks[0];
+  EXPECT_EQ(trunk.id, 1);
+  EXPECT_NEAR(trunk.base.x(), -2.0, 0.02);  // the front, whose stem circle fits
+  EXPECT_NEAR(trunk.diameter, 0.5, 0.02);
+  int pieces = 0;
+  for (const ClusterDecision& d : one.decisions) {
+    if (d.piece_of == 0) continue;
+    ++pieces;
+    EXPECT_EQ(d.piece_of, trunk.cluster_id);
+    EXPECT_EQ(d.class_name, "pole");  // what the forest said stays in clusters.csv
+  }
+  EXPECT_EQ(pieces, 1);
+  EXPECT_THAT(ClusterCsv(one), ::testing::HasSubstr(",stem_piece\n"));
+}
+
+TEST(Detect, TwinPostsAreNotStemPieces) {
+  // Two sign posts 0.5 m apart (seq 07 has such pairs): each is a landmark.
+  PointCloud map;
+  test::AddPlane(map.points, -8, 8, -8, 8, 0.0, 0.08, 0.01, 1);
+  test::AddCylinder(map.points, -2, 1, 0.05, 0.05, 4.0, 0.05, 16, 0.003, 3);
+  test::AddCylinder(map.points, -2, 1.5, 0.05, 0.05, 3.5, 0.05, 16, 0.003, 4);
+  const DetectionResult r = DetectLandmarks(map, Rules(), nullptr);
+  EXPECT_EQ(r.landmarks.landmarks.size(), 2u);
+  for (const ClusterDecision& d : r.decisions) EXPECT_EQ(d.piece_of, 0);
+}
+
 TEST(Detect, ForestWithoutModelIsAnError) {
   DetectionOptions options;
   try {

@@ -54,6 +54,13 @@ struct DetectOptions {
   /// seen from one side has a cross-section of about 0.77 of its diameter; a circle much wider
   /// ran through clutter beside the stem) [-].
   double stem_max_width_ratio = 1.5;
+  /// A landmark whose base lies within the fitted stem circle (plus stem_piece_margin_m) of a
+  /// landmark with more points is a piece of it, not a landmark of its own: the clustering
+  /// split one trunk into the sides the LiDAR saw from two places. Two objects cannot stand in
+  /// one stem; twin posts 0.5 m apart are not pieces.
+  bool drop_stem_pieces = true;
+  /// ... margin around the stem circle for the range noise of its points [m].
+  double stem_piece_margin_m = 0.1;
 
   void Visit(FieldVisitor& v) {
     v.Field("method", method, "forest = classifier (default), rules = the paper's pole rules",
@@ -89,6 +96,11 @@ struct DetectOptions {
             "stem position: largest ratio of the circle's diameter to the cluster's "
             "cross-section diameter [-]",
             Bounds{1.0, 100.0});
+    v.Field("drop_stem_pieces", drop_stem_pieces,
+            "a landmark standing within the fitted stem circle of one with more points is a "
+            "piece of it (a trunk split into the sides seen from two places), not a landmark");
+    v.Field("stem_piece_margin_m", stem_piece_margin_m,
+            "stem pieces: margin around the stem circle [m]", Bounds{0.0, 1.0});
   }
 };
 
@@ -109,6 +121,7 @@ struct ClusterDecision {
   double score = 0.0;             ///< vote fraction of class_name (rules: 1 or 0)
   std::vector<double> per_class;  ///< forest: vote fraction per model class
   bool by_rules = false;          ///< forest: the pole rules overrode the forest (rule_poles)
+  int piece_of = 0;  ///< cluster id of the landmark whose stem this one stands in (drop_stem_pieces); 0 = none
 };
 
 struct DetectionResult {

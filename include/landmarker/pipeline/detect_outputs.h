@@ -22,7 +22,9 @@ namespace landmarker {
 
 /// clusters.csv header, in order. class = landmark class or none; status = classified /
 /// filtered (failed the forest filter) / rejected (failed the rules) / rule_pole (the forest
-/// did not say pole but the pole rules did, detect.rule_poles); extents in metres;
+/// did not say pole but the pole rules did, detect.rule_poles) / stem_piece (classified, but it
+/// stands in the stem of a larger landmark: no landmark of its own, detect.drop_stem_pieces);
+/// extents in metres;
 /// verticality = |z| of the principal axis; linearity = (l1 - l2) / l1; clutter = map points
 /// standing right around the cluster per cluster point (empty for clusters wider than 2 m).
 inline const std::vector<std::string> kClusterCsvColumns = {
