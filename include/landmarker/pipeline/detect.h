@@ -121,7 +121,8 @@ struct ClusterDecision {
   double score = 0.0;             ///< vote fraction of class_name (rules: 1 or 0)
   std::vector<double> per_class;  ///< forest: vote fraction per model class
   bool by_rules = false;          ///< forest: the pole rules overrode the forest (rule_poles)
-  int piece_of = 0;  ///< cluster id of the landmark whose stem this one stands in (drop_stem_pieces); 0 = none
+  /// Cluster id of the landmark whose stem this one stands in (drop_stem_pieces); 0 = none.
+  int piece_of = 0;
 };
 
 struct DetectionResult {
