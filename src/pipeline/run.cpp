@@ -12,8 +12,8 @@
 #include "landmarker/pipeline/detect_outputs.h"
 #include "landmarker/projection/label_run.h"
 #include "landmarker/projection/landmark_points.h"
-#include "landmarker/projection/scan_positions.h"
 #include "landmarker/projection/map_index.h"
+#include "landmarker/projection/scan_positions.h"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>

@@ -16,4 +16,16 @@ std::vector<Eigen::Vector3d> ScanPositions(const Drive& drive, const PointCloud&
   return positions;
 }
 
+std::vector<Eigen::Vector3d> ScanPositions(const std::filesystem::path& input,
+                                           const Drive& selected, DatasetOptions dataset,
+                                           PoseOptions poses, const PointCloud& map) {
+  dataset.frames.clear();
+  // A georeferenced drive's frame starts at its first selected fix: keep that one.
+  if (selected.origin) {
+    const GeoPoint& o = *selected.origin;
+    poses.origin = {o.latitude, o.longitude, o.altitude};
+  }
+  return ScanPositions(OpenDrive(input, dataset, poses), map);
+}
+
 }  // namespace landmarker

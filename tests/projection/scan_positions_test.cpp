@@ -1,7 +1,10 @@
 // Where the LiDAR stood for a map's scans: the poses of the scans the map holds points of (all
 // scans for a map without a source channel), LiDAR mounting applied, in the map's local
-// coordinates; scans without a pose are left out.
+// coordinates; scans without a pose are left out; a frame selection does not hide scans the
+// map holds.
 #include "landmarker/projection/scan_positions.h"
+
+#include "sim_cache.h"
 
 #include <gtest/gtest.h>
 
@@ -54,6 +57,26 @@ TEST(ScanPositions, NoScansGiveNoPositions) {
   map.source = {0};
   EXPECT_TRUE(ScanPositions(Drive{}, map).empty());
   EXPECT_TRUE(ScanPositions(DriveAlongX(), map).empty());  // scan 0 is not the drive's
+}
+
+TEST(ScanPositions, AFrameSelectionDoesNotHideTheScansOfTheMap) {
+  // `label --frames 1:2` with a map built from all frames: scan 0 stood where it stood.
+  const test::SimDrive sim = test::CachedSimDrive(3, test::FastSimSettings());
+  ASSERT_FALSE(sim.drive.empty());
+  PointCloud map;
+  map.points = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+  map.source = {0, 1, 2};
+  DatasetOptions some;
+  some.frames = "1:2";
+  const Drive selected = OpenDrive(sim.drive, some);
+  const auto in_selection = ScanPositions(selected, map);
+  const auto all = ScanPositions(sim.drive, selected, some, PoseOptions{}, map);
+  ASSERT_EQ(in_selection.size(), 2u);
+  ASSERT_EQ(all.size(), 3u);
+  // In the selection's map frame (its ENU plane starts at frame 1's fix).
+  EXPECT_TRUE(all[1].isApprox(in_selection[0], 1e-9));
+  EXPECT_TRUE(all[2].isApprox(in_selection[1], 1e-9));
+  EXPECT_GT((all[0] - all[1]).norm(), 0.5);  // the car moved between scans 0 and 1
 }
 
 }  // namespace

@@ -11,8 +11,8 @@
 #include "landmarker/pipeline/detect_outputs.h"
 #include "landmarker/projection/label_run.h"
 #include "landmarker/projection/landmark_points.h"
-#include "landmarker/projection/scan_positions.h"
 #include "landmarker/projection/map_index.h"
+#include "landmarker/projection/scan_positions.h"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -128,9 +128,14 @@ int RunLabel(Invocation& invocation) {
   const MapIndex index = BuildMapIndex(map, config.projection);
   seconds.emplace_back("map_index", SecondsSince(start));
   start = Clock::now();
-  const LandmarkScene scene =
-      BuildLandmarkScene(landmarks, map, index, clusters ? &*clusters : nullptr, config.projection,
-                         ScanPositions(drive, map));
+  // A given map may hold scans outside --frames (built from the whole drive): their positions
+  // set the growth steps too, so a frame range is labelled as in a run over all frames.
+  const std::vector<Eigen::Vector3d> scan_positions =
+      !map_path.empty() && !config.dataset.frames.empty()
+          ? ScanPositions(input, drive, config.dataset, config.poses, map)
+          : ScanPositions(drive, map);
+  const LandmarkScene scene = BuildLandmarkScene(
+      landmarks, map, index, clusters ? &*clusters : nullptr, config.projection, scan_positions);
   seconds.emplace_back("landmark_points", SecondsSince(start));
   LogInfo("map index: {} points in {} cells, median footprint {:.3f} m; {} landmarks ({} points)",
           index.size(), index.cells.size(), index.median_footprint, scene.landmarks.size(), scene.source);

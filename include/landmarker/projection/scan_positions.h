@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 
+#include <filesystem>
 #include <vector>
 
 namespace landmarker {
@@ -15,5 +16,13 @@ namespace landmarker {
 /// of the drive's scans when the map has no source channel), in the map's local coordinates (the
 /// map frame minus map.origin), in scan order. Scans without a pose are left out.
 std::vector<Eigen::Vector3d> ScanPositions(const Drive& drive, const PointCloud& map);
+
+/// The same for the drive at `input` opened with all its frames (dataset.frames ignored), in
+/// the map frame of `selected`, the same drive opened with a frame selection: a map built from
+/// the whole drive holds scans outside the frames a run labels, and those scans count too.
+/// Throws what OpenDrive throws.
+std::vector<Eigen::Vector3d> ScanPositions(const std::filesystem::path& input,
+                                           const Drive& selected, DatasetOptions dataset,
+                                           PoseOptions poses, const PointCloud& map);
 
 }  // namespace landmarker
