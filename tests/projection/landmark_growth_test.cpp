@@ -278,8 +278,9 @@ TEST(LandmarkGrowth, TheStemIsFittedWithoutTheGrownPoints) {
   }
 }
 
-// A tree 40 m from the street: trunk and a crown of leaf clumps. Scan lines 0.43 deg apart lie
-// 0.3 m apart there, so most clumps are hit by one line, further than 0.2 m from the next.
+// A tree 40 m from the street: a trunk up to 3 m and above it a crown, a wall of touching leaf
+// clumps. Scan lines 0.43 deg apart lie 0.3 m apart there: the crown's points on one line
+// are 6 cm apart, but every line lies further than 0.2 m from the next.
 struct FarTree {
   PointCloud map;
   LandmarkSet landmarks;
@@ -287,20 +288,18 @@ struct FarTree {
   std::size_t crown_in_map = 0;  // the tree's map points above the trunk
 };
 
-constexpr float kCrownFrom = 3.1f;  // [m] above the ground: the crown, not the trunk
+constexpr float kCrownFrom = 3.2f;  // [m] above the ground: the crown, not the trunk
 
 FarTree MakeFarTree(const Eigen::Vector3d& base) {
   MiniWorld w;
   w.AddGround();
   w.AddCylinder(base, 0.2, 3.0, kTree);
-  std::mt19937 rng(5);
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  for (int n = 0; n < 60;) {
-    const Eigen::Vector3d d(unit(rng), unit(rng), unit(rng));
-    if (d.norm() > 1.0) continue;
-    const Eigen::Vector3d offset = Eigen::Vector3d(1.2, 1.2, 1.0).cwiseProduct(d);
-    w.AddSphere(base + Eigen::Vector3d(0, 0, 4.2) + offset, 0.15, kTree);
-    ++n;
+  // Clumps 0.24 m wide, 0.2 m apart, every other one 0.15 m deeper: no voxel of them is flat.
+  for (int iz = 0; iz <= 9; ++iz) {
+    for (int iy = -3; iy <= 3; ++iy) {
+      const double depth = (iy + iz) % 2 == 0 ? 0.0 : 0.15;
+      w.AddSphere(base + Eigen::Vector3d(depth, 0.2 * iy, 3.0 + 0.2 * iz), 0.12, kTree);
+    }
   }
   FarTree t;
   for (double x : {0.0, 2.0}) {
@@ -326,9 +325,10 @@ std::size_t CrownPoints(const LandmarkCloud& cloud) {
 TEST(LandmarkGrowth, AFarLandmarkStepsAsFarAsTheScanLinesLieApart) {
   const FarTree t = MakeFarTree({40, 0, 0});
   ASSERT_GT(t.crown_in_map, 100u);
-  ProjectionOptions o = Cylinder(3.0);
+  ProjectionOptions o = Cylinder(4.0);  // the crown is 6 scan lines tall
   const MapIndex index = BuildMapIndex(t.map, o);
-  // Without scan positions (or with grow_step_per_range 0) the step is 0.2 m.
+  // Without scan positions (or with grow_step_per_range 0) the step is 0.2 m: growth stays on
+  // the scan line of the trunk's top.
   const LandmarkScene fixed = BuildLandmarkScene(t.landmarks, t.map, index, nullptr, o);
   const LandmarkScene scaled =
       BuildLandmarkScene(t.landmarks, t.map, index, nullptr, o, t.scan_positions);
@@ -336,9 +336,10 @@ TEST(LandmarkGrowth, AFarLandmarkStepsAsFarAsTheScanLinesLieApart) {
   const LandmarkScene off =
       BuildLandmarkScene(t.landmarks, t.map, index, nullptr, o, t.scan_positions);
   EXPECT_EQ(CrownPoints(off.clouds[0]), CrownPoints(fixed.clouds[0]));
-  // 0 and 207 of the crown's 307 map points (the rest: clumps no scan line links to the others).
+  // 0 and all 300 of the crown's map points (GCC -O2 and clang -O1 alike; a crown of random
+  // clumps instead linked to the trunk in one build and not in the other).
   EXPECT_LE(CrownPoints(fixed.clouds[0]), 0.1 * static_cast<double>(t.crown_in_map));
-  EXPECT_GE(CrownPoints(scaled.clouds[0]), 0.5 * static_cast<double>(t.crown_in_map));
+  EXPECT_GE(CrownPoints(scaled.clouds[0]), 0.9 * static_cast<double>(t.crown_in_map));
   for (int id : InstancesOf(t.map, scaled.clouds[0].points)) EXPECT_EQ(id, kTree);
 }
 
