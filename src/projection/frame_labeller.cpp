@@ -44,8 +44,12 @@ int PixelOf(float u) { return static_cast<int>(std::floor(u + 0.5f)); }
 struct Roi {
   int x0 = 0, y0 = 0, w = 0, h = 0;
   bool empty() const { return w <= 0 || h <= 0; }
+  bool Contains(int x, int y) const { return x >= x0 && y >= y0 && x < x0 + w && y < y0 + h; }
   std::size_t Index(int x, int y) const { return static_cast<std::size_t>(y - y0) * w + (x - x0); }
 };
+
+// A mask pixel the depth buffer cut (something nearer is there), until the overlaps decide.
+constexpr std::uint8_t kCutPixel = 2;
 
 // One landmark in this frame, from its projected points to its candidate mask.
 struct LandmarkFrame {
@@ -62,6 +66,7 @@ struct LandmarkFrame {
   std::vector<float> own;              // own nearest depth per ROI pixel (kNoDepth: none)
   std::vector<float> depth;            // own depth spread over the kernel, for cuts and overlaps
   BinaryMask mask;                     // roi.w x roi.h
+  std::vector<std::uint32_t> cut;      // ROI indices of the mask's kCutPixel pixels
 };
 
 // The landmark's own depth over the ROI: the nearest of its splats per pixel.
@@ -340,7 +345,8 @@ void ProcessLandmark(LandmarkFrame& lf, const LandmarkCloud& cloud, const Camera
       if (!lf.mask.pixels[r]) continue;
       const float mine = lf.depth[r];
       if (depth.at(lf.roi.x0 + x, lf.roi.y0 + y) < mine - DepthTolerance(mine, o)) {
-        lf.mask.pixels[r] = 0;
+        lf.mask.pixels[r] = kCutPixel;
+        lf.cut.push_back(static_cast<std::uint32_t>(r));
       }
     }
   }
@@ -394,8 +400,9 @@ FrameLabels LabelFrame(const LabelFrameInput& in, const ProjectionOptions& o) {
   }
   result.timings.landmarks_ms = MillisecondsSince(start);
 
-  // 4. Overlaps: each pixel goes to the nearest landmark there (ties: the earlier landmark).
-  //    Claims are kept over the union of the kept landmarks' ROIs only.
+  // 4. Overlaps: each pixel goes to the nearest landmark there (ties: the earlier landmark),
+  //    and cut pixels beside a nearer landmark's outline back to theirs. Claims are kept over
+  //    the union of the kept landmarks' ROIs only.
   start = Clock::now();
   Roi all{W, H, 0, 0};
   int all_x1 = -1, all_y1 = -1;
@@ -416,12 +423,38 @@ FrameLabels LabelFrame(const LabelFrameInput& in, const ProjectionOptions& o) {
     for (int y = 0; y < lf.roi.h; ++y) {
       for (int x = 0; x < lf.roi.w; ++x) {
         const std::size_t r = static_cast<std::size_t>(y) * lf.roi.w + x;
-        if (!lf.mask.pixels[r]) continue;
+        if (lf.mask.pixels[r] != 1) continue;
         const std::size_t j = all.Index(lf.roi.x0 + x, lf.roi.y0 + y);
         if (lf.depth[r] < claim[j]) {
           claim[j] = lf.depth[r];
           claimant[j] = static_cast<int>(n);
         }
+      }
+    }
+  }
+  // A cut pixel goes back to its landmark (the nearest such) where no landmark's mask holds it
+  // and the nearer surface is only another landmark's splat: splats reach past the outline
+  // that the landmark's mask draws, and beside a thin pole the one behind is what is seen
+  // (simulated drive 1: the tree 2 m behind a 6 cm sign post lost a strip beside the post).
+  // Such back claims are stored in claimant as -2 - n, beside the masks' claims n >= 0.
+  for (std::size_t n = 0; n < frames.size(); ++n) {
+    const LandmarkFrame& lf = frames[n];
+    if (!lf.kept) continue;
+    for (const std::uint32_t r : lf.cut) {
+      const int u = lf.roi.x0 + static_cast<int>(r % lf.roi.w);
+      const int v = lf.roi.y0 + static_cast<int>(r / lf.roi.w);
+      const std::size_t j = all.Index(u, v);
+      if (claimant[j] >= 0) continue;
+      float other = kNoDepth;  // the nearest other landmark's own depth here
+      for (std::size_t m = 0; m < frames.size(); ++m) {
+        const LandmarkFrame& b = frames[m];
+        if (m == n || !b.kept || !b.roi.Contains(u, v)) continue;
+        other = std::min(other, b.own[b.roi.Index(u, v)]);
+      }
+      if (other == kNoDepth || result.depth.at(u, v) < other - DepthTolerance(other, o)) continue;
+      if (lf.depth[r] < claim[j]) {
+        claim[j] = lf.depth[r];
+        claimant[j] = -2 - static_cast<int>(n);
       }
     }
   }
@@ -436,9 +469,11 @@ FrameLabels LabelFrame(const LabelFrameInput& in, const ProjectionOptions& o) {
     for (int y = 0; y < lf.roi.h; ++y) {
       for (int x = 0; x < lf.roi.w; ++x) {
         const std::size_t r = static_cast<std::size_t>(y) * lf.roi.w + x;
-        if (mask.pixels[r] && claimant[all.Index(lf.roi.x0 + x, lf.roi.y0 + y)] != static_cast<int>(n)) {
-          mask.pixels[r] = 0;
-        }
+        if (!mask.pixels[r]) continue;
+        const std::size_t j = all.Index(lf.roi.x0 + x, lf.roi.y0 + y);
+        const int owner = mask.pixels[r] == kCutPixel ? -2 - claimant[j] : claimant[j];
+        const bool mine = owner == static_cast<int>(n);
+        mask.pixels[r] = mine ? 1 : 0;
       }
     }
     const std::int64_t area = mask.Area();

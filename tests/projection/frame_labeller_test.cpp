@@ -373,6 +373,43 @@ TEST(LabelFrame, WhereTwoLandmarksOverlapTheNearerOneGetsThePixels) {
   EXPECT_EQ(*std::max_element(owners.begin(), owners.end()), 1);
 }
 
+TEST(LabelFrame, ANearerLandmarksSplatsDoNotCutTheEdgeOffTheOneBehind) {
+  // A thin pole far in front of the far pole's left half (15 m nearer: beyond the occlusion
+  // tolerance). The depth buffer's splats of the near pole reach past its outline, which its
+  // mask does not: beside it the far pole is what the camera sees, and the pixels there stay
+  // the far pole's instead of going to neither.
+  constexpr int kNearPole = 5;
+  World w = MakeWorld();
+  const Eigen::Vector3d at(20.0, 2.18 + 0.12, 0.0);
+  w.world.AddCylinder(at, 0.08, 4.0, kNearPole);
+  w.map = PointCloud();
+  for (double x : {0.0, 3.0, 6.0}) {
+    w.world.Scan({x, 0.3, 1.73}, -60, 60, 0.08, -24, 26, 0.25, 60.0, w.map);
+  }
+  w.landmarks.landmarks.push_back(MakeLandmark(kNearPole, "pole", at, 4.0, 0.16));
+  ProjectionOptions o = Method("hull");
+  o.splat_scale = 3.0;  // splats well beyond the outline (hole filling between sparse points)
+  const Labelled l = Label(w, o);
+  const int W = l.camera.width, H = l.camera.height;
+  const BinaryMask far_truth = test::InstanceOf(l.truth, W, H, kFarPole);
+  const BinaryMask near_truth = test::InstanceOf(l.truth, W, H, kNearPole);
+  ASSERT_GT(far_truth.Area(), 200);
+  ASSERT_GT(near_truth.Area(), 200);
+  const InstanceMask* far = Find(l.labels, kFarPole);
+  const InstanceMask* near = Find(l.labels, kNearPole);
+  ASSERT_NE(far, nullptr);
+  ASSERT_NE(near, nullptr);
+  // True far-pole pixels that no instance of ours holds.
+  const BinaryMask far_mask = far->FullMask(W, H), near_mask = near->FullMask(W, H);
+  std::int64_t lost = 0;
+  for (std::size_t i = 0; i < far_truth.pixels.size(); ++i) {
+    lost += far_truth.pixels[i] && !far_mask.pixels[i] && !near_mask.pixels[i];
+  }
+  EXPECT_LT(lost, far_truth.Area() / 20) << lost << " of " << far_truth.Area();
+  EXPECT_GE(IouWithTruth(l, kFarPole), 0.8);
+  EXPECT_GE(IouWithTruth(l, kNearPole), 0.8);
+}
+
 TEST(LabelFrame, ALandmarkAtTheBorderIsTruncated) {
   const World w = MakeWorld();
   // Turn right until the pole (8.5 deg left of the road from the camera) sits on the left image
