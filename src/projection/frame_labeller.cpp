@@ -50,6 +50,8 @@ struct Roi {
 
 // A mask pixel the depth buffer cut (something nearer is there), until the overlaps decide.
 constexpr std::uint8_t kCutPixel = 2;
+// Added to a claim's depth where the landmark's surface is not what the map shows [m].
+constexpr float kNotSeenHere = 1e4f;
 
 // One landmark in this frame, from its projected points to its candidate mask.
 struct LandmarkFrame {
@@ -400,9 +402,10 @@ FrameLabels LabelFrame(const LabelFrameInput& in, const ProjectionOptions& o) {
   }
   result.timings.landmarks_ms = MillisecondsSince(start);
 
-  // 4. Overlaps: each pixel goes to the nearest landmark there (ties: the earlier landmark),
-  //    and cut pixels beside a nearer landmark's outline back to theirs. Claims are kept over
-  //    the union of the kept landmarks' ROIs only.
+  // 4. Overlaps: each pixel goes to the nearest landmark whose surface the map shows there,
+  //    else to the nearest (ties: the earlier landmark), and cut pixels beside a nearer
+  //    landmark's outline back to theirs. Claims are kept over the union of the kept
+  //    landmarks' ROIs only.
   start = Clock::now();
   Roi all{W, H, 0, 0};
   int all_x1 = -1, all_y1 = -1;
@@ -425,8 +428,15 @@ FrameLabels LabelFrame(const LabelFrameInput& in, const ProjectionOptions& o) {
         const std::size_t r = static_cast<std::size_t>(y) * lf.roi.w + x;
         if (lf.mask.pixels[r] != 1) continue;
         const std::size_t j = all.Index(lf.roi.x0 + x, lf.roi.y0 + y);
-        if (lf.depth[r] < claim[j]) {
-          claim[j] = lf.depth[r];
+        // A mask that only fills this pixel (no splat of its own) while the map shows
+        // something behind it yields to one whose surface is seen here.
+        float key = lf.depth[r];
+        if (lf.own[r] == kNoDepth &&
+            result.depth.at(lf.roi.x0 + x, lf.roi.y0 + y) > key + DepthTolerance(key, o)) {
+          key += kNotSeenHere;
+        }
+        if (key < claim[j]) {
+          claim[j] = key;
           claimant[j] = static_cast<int>(n);
         }
       }

@@ -410,6 +410,44 @@ TEST(LabelFrame, ANearerLandmarksSplatsDoNotCutTheEdgeOffTheOneBehind) {
   EXPECT_GE(IouWithTruth(l, kNearPole), 0.8);
 }
 
+TEST(LabelFrame, WhereANearerMaskOnlyFillsAGapTheLandmarkSeenThroughItKeepsThePixels) {
+  // A near landmark of two legs and a bar on top (a sign gantry), 15 m in front of the far
+  // pole, which the camera sees between the legs. The near landmark's concave hull fills the
+  // gap between its legs, but no point of it is there and the map shows the far pole: those
+  // pixels are the far pole's.
+  constexpr int kGantry = 5;
+  World w = MakeWorld();
+  const Eigen::Vector3d at(20.0, 2.18, 0.0);
+  for (double dy : {-0.18, 0.18}) {
+    w.world.AddCylinder(at + Eigen::Vector3d(0, dy, 0), 0.04, 3.0, kGantry);
+  }
+  w.world.AddCapsule(at + Eigen::Vector3d(0, -0.18, 3.0), at + Eigen::Vector3d(0, 0.18, 3.0), 0.05,
+                     kGantry);
+  w.map = PointCloud();
+  for (double x : {0.0, 3.0, 6.0}) {
+    w.world.Scan({x, 0.3, 1.73}, -60, 60, 0.08, -24, 26, 0.25, 60.0, w.map);
+  }
+  w.landmarks.landmarks.push_back(MakeLandmark(kGantry, "pole", at, 3.05, 0.44));
+  const Labelled l = Label(w, Method("hull"));
+  const int W = l.camera.width, H = l.camera.height;
+  const BinaryMask far_truth = test::InstanceOf(l.truth, W, H, kFarPole);
+  ASSERT_GT(far_truth.Area(), 200);
+  const InstanceMask* far = Find(l.labels, kFarPole);
+  const InstanceMask* gantry = Find(l.labels, kGantry);
+  ASSERT_NE(far, nullptr);
+  ASSERT_NE(gantry, nullptr);
+  const BinaryMask gantry_mask = gantry->FullMask(W, H);
+  std::int64_t taken = 0;  // true far-pole pixels in the gantry's mask
+  for (std::size_t i = 0; i < far_truth.pixels.size(); ++i) {
+    taken += far_truth.pixels[i] && gantry_mask.pixels[i];
+  }
+  // Measured: 33 of the far pole's 896 true pixels in the gantry's mask when the nearer mask
+  // took every pixel it covered, 7 now (IoU 0.949 -> 0.970).
+  EXPECT_LT(taken, 16);
+  EXPECT_GE(IouWithTruth(l, kFarPole), 0.95);
+  EXPECT_GE(IouWithTruth(l, kGantry), 0.85);
+}
+
 TEST(LabelFrame, ALandmarkAtTheBorderIsTruncated) {
   const World w = MakeWorld();
   // Turn right until the pole (8.5 deg left of the road from the camera) sits on the left image
