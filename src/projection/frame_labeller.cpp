@@ -37,6 +37,12 @@ int OddKernel(double size, const ProjectionOptions& o) {
 // (0.9: the scan-line gaps, not the rare larger holes; 0.5 bridged too little, 1.0 gained
 // only 0.002 mask IoU more on the simulated drive).
 constexpr float kRowGapQuantile = 0.9f;
+// At the outline's edge (a gap with no mask beside it on one side in some row) only gaps of up to
+// this many median gaps (the scan-line spacing) are closed: in a far tree's low branches the
+// quantile is the gap from one branch to the next, and closing over it widened the trunk under
+// every branch (simulated drive 1's tree GT 22 at 71 m: gaps of 11 rows, lines 3.5). Inside the
+// outline (holes in a crown) the quantile still holds.
+constexpr float kEdgeGapLines = 2.0f;
 
 int PixelOf(float u) { return static_cast<int>(std::floor(u + 0.5f)); }
 
@@ -224,9 +230,9 @@ void ProcessLandmark(LandmarkFrame& lf, const LandmarkCloud& cloud, const Camera
   const bool concave = hull && o.hull_shape != "convex";
   // Concave hulls: gaps between the body's rows of points. Scan lines project a fixed angle
   // apart, often further than the kernel (set by the point spacing along a line): columns are
-  // closed over the typical gap, and the top rises by a share of the median gap (the line
+  // closed over the typical gap (at the outline's edge over two line gaps at most), and the top rises by a share of the median gap (the line
   // spacing itself). Gaps do not depend on the ROI, so they are taken before it.
-  float row_gap = 0.0f, line_gap = 0.0f;
+  float row_gap = 0.0f, edge_gap = 0.0f, line_gap = 0.0f;
   if (concave) {
     std::vector<Eigen::Vector2f> body;
     body.reserve(lf.points.size());
@@ -235,6 +241,7 @@ void ProcessLandmark(LandmarkFrame& lf, const LandmarkCloud& cloud, const Camera
     }
     const std::vector<float> gaps = VerticalRowGaps(body, {kRowGapQuantile, 0.5f});
     row_gap = std::min(gaps[0], static_cast<float>(o.max_kernel_px));
+    edge_gap = std::min(row_gap, kEdgeGapLines * gaps[1]);
     line_gap = std::min(gaps[1], static_cast<float>(o.max_kernel_px));
   }
   const int top_rise = concave ? static_cast<int>(std::lround(o.top_extension * line_gap)) : 0;
@@ -317,7 +324,9 @@ void ProcessLandmark(LandmarkFrame& lf, const LandmarkCloud& cloud, const Camera
   } else if (hull) {
     const BinaryMask slabs = SlabHull(uv, half, static_cast<float>(kernel), lf.roi.w, lf.roi.h);
     lf.mask = ExtendColumnTops(
-        FillHoles(CloseColumns(slabs, static_cast<int>(std::ceil(row_gap)))), top_rise);
+        FillHoles(CloseColumns(slabs, static_cast<int>(std::ceil(row_gap)),
+                               static_cast<int>(std::ceil(edge_gap)))),
+        top_rise);
   } else {
     BinaryMask marks(lf.roi.w, lf.roi.h);
     for (std::size_t n = 0; n < uv.size(); ++n) FillSquare(marks, uv[n], half[n]);

@@ -293,14 +293,32 @@ std::vector<float> VerticalRowGaps(const std::vector<Eigen::Vector2f>& points,
   return result;
 }
 
-BinaryMask CloseColumns(const BinaryMask& mask, int max_gap) {
+BinaryMask CloseColumns(const BinaryMask& mask, int max_gap, int edge_gap) {
   BinaryMask out = mask;
   if (max_gap <= 0) return out;
+  // Each row's first and last set pixel: a pixel between them has the mask on both sides.
+  std::vector<int> first(static_cast<std::size_t>(mask.height), mask.width), last_x(first.size(), -1);
+  if (edge_gap < max_gap) {
+    for (int y = 0; y < mask.height; ++y) {
+      for (int x = 0; x < mask.width; ++x) {
+        if (!mask.at(x, y)) continue;
+        first[static_cast<std::size_t>(y)] = std::min(first[static_cast<std::size_t>(y)], x);
+        last_x[static_cast<std::size_t>(y)] = x;
+      }
+    }
+  }
+  const auto inside = [&](int x, int y0, int y1) {
+    for (int y = y0; y <= y1; ++y) {
+      if (x <= first[static_cast<std::size_t>(y)] || x >= last_x[static_cast<std::size_t>(y)]) return false;
+    }
+    return true;
+  };
   for (int x = 0; x < mask.width; ++x) {
     int last = -1;  // last set row in this column
     for (int y = 0; y < mask.height; ++y) {
       if (!mask.at(x, y)) continue;
-      if (last >= 0 && y - last - 1 <= max_gap) {
+      const int gap = y - last - 1;
+      if (last >= 0 && gap <= max_gap && (gap <= edge_gap || inside(x, last + 1, y - 1))) {
         for (int f = last + 1; f < y; ++f) out.set(x, f);
       }
       last = y;

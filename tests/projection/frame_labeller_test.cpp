@@ -448,6 +448,51 @@ TEST(LabelFrame, WhereANearerMaskOnlyFillsAGapTheLandmarkSeenThroughItKeepsThePi
   EXPECT_GE(IouWithTruth(l, kGantry), 0.85);
 }
 
+// A bare tree far down the street whose low branches leave its trunk on one side, scanned from
+// ten places along the road (scan lines interleave as in an accumulated map). Points on two
+// branches in one pixel column are a branch spacing apart (about 9 px), three times the lines'.
+constexpr int kFarTree = 5;
+World FarTreeWithLowBranches() {
+  World w;
+  w.world.AddGround();
+  const Eigen::Vector3d base(55, 3, 0);
+  w.world.AddCylinder(base, 0.2, 4.0, kFarTree);
+  for (double z : {1.0, 1.7, 2.4, 3.1}) {
+    w.world.AddCapsule(base + Eigen::Vector3d(0, 0.15, z), base + Eigen::Vector3d(0, 1.3, z + 0.4),
+                       0.05, kFarTree);
+  }
+  for (int k = 0; k < 10; ++k) {
+    w.world.Scan({0.8 * k, 0.3, 1.73}, 0, 7, 0.08, -5, 10, 0.25, 90.0, w.map);
+  }
+  w.landmarks.landmarks = {MakeLandmark(kFarTree, "tree", base, 4.0, 2.6)};
+  return w;
+}
+
+TEST(LabelFrame, GapsFromOneBranchToTheNextDoNotWidenTheTrunk) {
+  // Column closing bridged the 0.9 quantile of the gaps, here the gap from one branch to the
+  // next: the columns beside the trunk under each branch filled, 2-3 px wide (73 pixels more
+  // than a pixel beside the truth in their row, mask IoU 0.66). At the outline's edge it bridges
+  // at most two line spacings now (21 such pixels, where the branches join the trunk; IoU 0.74).
+  const World w = FarTreeWithLowBranches();
+  const Labelled l = Label(w, Method("hull"));
+  const InstanceMask* tree = Find(l.labels, kFarTree);
+  ASSERT_NE(tree, nullptr);
+  const int W = l.camera.width, H = l.camera.height;
+  const BinaryMask truth = test::InstanceOf(l.truth, W, H, kFarTree);
+  const BinaryMask mask = tree->FullMask(W, H);
+  int wide = 0;  // mask pixels more than 1 px from the truth in their row
+  for (int y = 0; y < H; ++y) {
+    for (int x = 0; x < W; ++x) {
+      if (!mask.at(x, y)) continue;
+      bool near = false;
+      for (int dx = -1; dx <= 1; ++dx) near = near || (x + dx >= 0 && x + dx < W && truth.at(x + dx, y));
+      if (!near) ++wide;
+    }
+  }
+  EXPECT_LT(wide, 36);
+  EXPECT_GE(IouWithTruth(l, kFarTree), 0.7);
+}
+
 TEST(LabelFrame, ALandmarkAtTheBorderIsTruncated) {
   const World w = MakeWorld();
   // Turn right until the pole (8.5 deg left of the road from the camera) sits on the left image

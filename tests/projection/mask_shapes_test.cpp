@@ -164,6 +164,38 @@ TEST(MaskShapes, ColumnClosingBridgesShortVerticalGapsOnly) {
   EXPECT_EQ(CloseColumns(m, 0), m);
 }
 
+TEST(MaskShapes, LongGapsAreClosedInsideTheOutlineButNotAtItsEdge) {
+  // A trunk (columns 6-8) with branch stubs leaving it to the left at rows 2, 12 and 22, and a
+  // crown-like block (columns 12-19) with a hole in its middle (columns 14-17, rows 4-11).
+  BinaryMask m(22, 26);
+  for (int y = 0; y < 26; ++y) {
+    for (int x = 6; x <= 8; ++x) m.set(x, y);
+  }
+  for (int y : {2, 12, 22}) {
+    for (int x = 2; x < 6; ++x) m.set(x, y);
+  }
+  for (int y = 2; y < 14; ++y) {
+    for (int x = 12; x < 20; ++x) {
+      if (!(y >= 4 && y < 12 && x >= 14 && x < 18)) m.set(x, y);
+    }
+  }
+  const BinaryMask all = CloseColumns(m, 9, 9);
+  const BinaryMask inside_only = CloseColumns(m, 9, 3);
+  EXPECT_EQ(all, CloseColumns(m, 9));
+  for (int y = 3; y < 12; ++y) {
+    EXPECT_TRUE(all.at(4, y)) << y;           // beside the trunk, between two stubs
+    EXPECT_FALSE(inside_only.at(4, y)) << y;  // ... not with the edge limit
+  }
+  for (int y = 4; y < 12; ++y) {
+    for (int x = 14; x < 18; ++x) EXPECT_TRUE(inside_only.at(x, y)) << x << "," << y;  // the hole
+  }
+  // Gaps within the edge limit are closed at the edge too.
+  BinaryMask lines(5, 12);
+  for (int y : {1, 4, 7}) lines.set(2, y);
+  const BinaryMask closed = CloseColumns(lines, 9, 2);
+  for (int y = 1; y <= 7; ++y) EXPECT_TRUE(closed.at(2, y)) << y;
+}
+
 TEST(MaskShapes, ColumnTopsRiseByTheGivenRowsOnly) {
   BinaryMask m(5, 12);
   for (int y = 6; y < 10; ++y) m.set(1, y);  // a column whose top is row 6

@@ -61,8 +61,13 @@ std::vector<float> VerticalRowGaps(const std::vector<Eigen::Vector2f>& points,
                                    const std::vector<float>& quantiles);
 
 /// Vertical closing: in every column, unset runs of at most `max_gap` px between two set pixels
-/// are set. Bridges the gaps between scan lines without widening the mask.
-BinaryMask CloseColumns(const BinaryMask& mask, int max_gap);
+/// are set. Bridges the gaps between scan lines without widening the mask. Runs longer than
+/// `edge_gap` are set only where every row of the run holds set pixels on both sides of it
+/// (inside the outline, not at its edge); edge_gap >= max_gap closes them all.
+BinaryMask CloseColumns(const BinaryMask& mask, int max_gap, int edge_gap);
+inline BinaryMask CloseColumns(const BinaryMask& mask, int max_gap) {
+  return CloseColumns(mask, max_gap, max_gap);
+}
 
 /// Raises every column's top: the `rows` px above its topmost set pixel are set (clipped to
 /// the mask). Columns without a set pixel stay empty.
