@@ -363,6 +363,134 @@ void ProcessLandmark(LandmarkFrame& lf, const LandmarkCloud& cloud, const Camera
   }
 }
 
+// Who gets each pixel of the union of the kept landmarks' ROIs: claimant n >= 0 is frames[n]'s
+// mask, -2 - n a back claim of frames[n]'s cut pixel, -1 nobody.
+struct Claims {
+  Roi all;
+  std::vector<float> claim;  // the winning claim's key (depth, plus kNotSeenHere where unseen)
+  std::vector<int> claimant;
+};
+
+// The union of the kept landmarks' ROIs (empty when none is kept).
+Roi UnionOfKeptRois(const std::vector<LandmarkFrame>& frames, int W, int H) {
+  Roi all{W, H, 0, 0};
+  int x1 = -1, y1 = -1;
+  for (const LandmarkFrame& lf : frames) {
+    if (!lf.kept) continue;
+    all.x0 = std::min(all.x0, lf.roi.x0);
+    all.y0 = std::min(all.y0, lf.roi.y0);
+    x1 = std::max(x1, lf.roi.x0 + lf.roi.w);
+    y1 = std::max(y1, lf.roi.y0 + lf.roi.h);
+  }
+  all.w = std::max(0, x1 - all.x0);
+  all.h = std::max(0, y1 - all.y0);
+  return all;
+}
+
+Claims ClaimPixels(const std::vector<LandmarkFrame>& frames, const DepthBuffer& depth, int W, int H,
+                   const ProjectionOptions& o) {
+  Claims c;
+  c.all = UnionOfKeptRois(frames, W, H);
+  c.claim.assign(static_cast<std::size_t>(c.all.w) * c.all.h, kNoDepth);
+  c.claimant.assign(c.claim.size(), -1);
+  for (std::size_t n = 0; n < frames.size(); ++n) {
+    const LandmarkFrame& lf = frames[n];
+    if (!lf.kept) continue;
+    for (int y = 0; y < lf.roi.h; ++y) {
+      for (int x = 0; x < lf.roi.w; ++x) {
+        const std::size_t r = static_cast<std::size_t>(y) * lf.roi.w + x;
+        if (lf.mask.pixels[r] != 1) continue;
+        const std::size_t j = c.all.Index(lf.roi.x0 + x, lf.roi.y0 + y);
+        // A mask that only fills this pixel (no splat of its own) while the map shows
+        // something behind it yields to one whose surface is seen here.
+        float key = lf.depth[r];
+        if (lf.own[r] == kNoDepth &&
+            depth.at(lf.roi.x0 + x, lf.roi.y0 + y) > key + DepthTolerance(key, o)) {
+          key += kNotSeenHere;
+        }
+        if (key < c.claim[j]) {
+          c.claim[j] = key;
+          c.claimant[j] = static_cast<int>(n);
+        }
+      }
+    }
+  }
+  // A cut pixel goes back to its landmark (the nearest such) where no landmark's mask holds it
+  // and the nearer surface is only another landmark's splat: splats reach past the outline
+  // that the landmark's mask draws, and beside a thin pole the one behind is what is seen
+  // (simulated drive 1: the tree 2 m behind a 6 cm sign post lost a strip beside the post).
+  // Such back claims are stored in claimant as -2 - n, beside the masks' claims n >= 0.
+  for (std::size_t n = 0; n < frames.size(); ++n) {
+    const LandmarkFrame& lf = frames[n];
+    if (!lf.kept) continue;
+    for (const std::uint32_t r : lf.cut) {
+      const int u = lf.roi.x0 + static_cast<int>(r % lf.roi.w);
+      const int v = lf.roi.y0 + static_cast<int>(r / lf.roi.w);
+      const std::size_t j = c.all.Index(u, v);
+      if (c.claimant[j] >= 0) continue;
+      float other = kNoDepth;  // the nearest other landmark's own depth here
+      for (std::size_t m = 0; m < frames.size(); ++m) {
+        const LandmarkFrame& b = frames[m];
+        if (m == n || !b.kept || !b.roi.Contains(u, v)) continue;
+        other = std::min(other, b.own[b.roi.Index(u, v)]);
+      }
+      if (other == kNoDepth || depth.at(u, v) < other - DepthTolerance(other, o)) continue;
+      if (lf.depth[r] < c.claim[j]) {
+        c.claim[j] = lf.depth[r];
+        c.claimant[j] = -2 - static_cast<int>(n);
+      }
+    }
+  }
+  return c;
+}
+
+// frames[n]'s instance: its mask without the pixels another landmark claimed; none when what
+// is left is below min_area_px.
+std::optional<InstanceMask> InstanceFromClaims(LandmarkFrame& lf, int n, const Claims& claims,
+                                               const LandmarkScene& scene, int W, int H,
+                                               const ProjectionOptions& o) {
+  BinaryMask& mask = lf.mask;
+  for (int y = 0; y < lf.roi.h; ++y) {
+    for (int x = 0; x < lf.roi.w; ++x) {
+      const std::size_t r = static_cast<std::size_t>(y) * lf.roi.w + x;
+      if (!mask.pixels[r]) continue;
+      const std::size_t j = claims.all.Index(lf.roi.x0 + x, lf.roi.y0 + y);
+      const int owner = mask.pixels[r] == kCutPixel ? -2 - claims.claimant[j] : claims.claimant[j];
+      const bool mine = owner == n;
+      mask.pixels[r] = mine ? 1 : 0;
+    }
+  }
+  const std::int64_t area = mask.Area();
+  if (area < o.min_area_px) return std::nullopt;
+  const PixelBox local = mask.Box();
+  InstanceMask inst;
+  inst.landmark_index = lf.k;
+  inst.landmark_id = scene.landmarks[static_cast<std::size_t>(lf.k)].id;
+  inst.box = {lf.roi.x0 + local.x, lf.roi.y0 + local.y, local.w, local.h};
+  inst.mask = BinaryMask(local.w, local.h);
+  for (int y = 0; y < local.h; ++y) {
+    const std::uint8_t* src = mask.pixels.data() + static_cast<std::size_t>(local.y + y) * mask.width + local.x;
+    std::copy(src, src + local.w, inst.mask.pixels.begin() + static_cast<std::ptrdiff_t>(y) * local.w);
+  }
+  inst.area = area;
+  std::vector<float> ranges, depths;
+  for (std::size_t i = 0; i < lf.points.size(); ++i) {
+    if (!lf.visible[i]) continue;
+    const ProjectedPoint& q = lf.points[i];
+    ranges.push_back(q.depth * std::sqrt(1.0f + q.x * q.x + q.y * q.y));
+    depths.push_back(lf.points[i].depth);
+  }
+  inst.distance_m = Median(ranges);
+  inst.depth_m = Median(depths);
+  inst.visible_points = lf.visible_points;
+  inst.image_points = lf.image_points;
+  inst.visible_fraction = static_cast<double>(lf.visible_points) / lf.image_points;
+  const bool at_border = inst.box.x == 0 || inst.box.y == 0 || inst.box.x + inst.box.w == W ||
+                         inst.box.y + inst.box.h == H;
+  inst.truncated = at_border && lf.image_points < static_cast<int>(lf.points.size());
+  return inst;
+}
+
 }  // namespace
 
 BinaryMask InstanceMask::FullMask(int width, int height) const {
@@ -413,117 +541,16 @@ FrameLabels LabelFrame(const LabelFrameInput& in, const ProjectionOptions& o) {
 
   // 4. Overlaps: each pixel goes to the nearest landmark whose surface the map shows there,
   //    else to the nearest (ties: the earlier landmark), and cut pixels beside a nearer
-  //    landmark's outline back to theirs. Claims are kept over the union of the kept
-  //    landmarks' ROIs only.
+  //    landmark's outline back to theirs.
   start = Clock::now();
-  Roi all{W, H, 0, 0};
-  int all_x1 = -1, all_y1 = -1;
-  for (const LandmarkFrame& lf : frames) {
-    if (!lf.kept) continue;
-    all.x0 = std::min(all.x0, lf.roi.x0);
-    all.y0 = std::min(all.y0, lf.roi.y0);
-    all_x1 = std::max(all_x1, lf.roi.x0 + lf.roi.w);
-    all_y1 = std::max(all_y1, lf.roi.y0 + lf.roi.h);
-  }
-  all.w = std::max(0, all_x1 - all.x0);
-  all.h = std::max(0, all_y1 - all.y0);
-  std::vector<float> claim(static_cast<std::size_t>(all.w) * all.h, kNoDepth);
-  std::vector<int> claimant(claim.size(), -1);
-  for (std::size_t n = 0; n < frames.size(); ++n) {
-    const LandmarkFrame& lf = frames[n];
-    if (!lf.kept) continue;
-    for (int y = 0; y < lf.roi.h; ++y) {
-      for (int x = 0; x < lf.roi.w; ++x) {
-        const std::size_t r = static_cast<std::size_t>(y) * lf.roi.w + x;
-        if (lf.mask.pixels[r] != 1) continue;
-        const std::size_t j = all.Index(lf.roi.x0 + x, lf.roi.y0 + y);
-        // A mask that only fills this pixel (no splat of its own) while the map shows
-        // something behind it yields to one whose surface is seen here.
-        float key = lf.depth[r];
-        if (lf.own[r] == kNoDepth &&
-            result.depth.at(lf.roi.x0 + x, lf.roi.y0 + y) > key + DepthTolerance(key, o)) {
-          key += kNotSeenHere;
-        }
-        if (key < claim[j]) {
-          claim[j] = key;
-          claimant[j] = static_cast<int>(n);
-        }
-      }
-    }
-  }
-  // A cut pixel goes back to its landmark (the nearest such) where no landmark's mask holds it
-  // and the nearer surface is only another landmark's splat: splats reach past the outline
-  // that the landmark's mask draws, and beside a thin pole the one behind is what is seen
-  // (simulated drive 1: the tree 2 m behind a 6 cm sign post lost a strip beside the post).
-  // Such back claims are stored in claimant as -2 - n, beside the masks' claims n >= 0.
-  for (std::size_t n = 0; n < frames.size(); ++n) {
-    const LandmarkFrame& lf = frames[n];
-    if (!lf.kept) continue;
-    for (const std::uint32_t r : lf.cut) {
-      const int u = lf.roi.x0 + static_cast<int>(r % lf.roi.w);
-      const int v = lf.roi.y0 + static_cast<int>(r / lf.roi.w);
-      const std::size_t j = all.Index(u, v);
-      if (claimant[j] >= 0) continue;
-      float other = kNoDepth;  // the nearest other landmark's own depth here
-      for (std::size_t m = 0; m < frames.size(); ++m) {
-        const LandmarkFrame& b = frames[m];
-        if (m == n || !b.kept || !b.roi.Contains(u, v)) continue;
-        other = std::min(other, b.own[b.roi.Index(u, v)]);
-      }
-      if (other == kNoDepth || result.depth.at(u, v) < other - DepthTolerance(other, o)) continue;
-      if (lf.depth[r] < claim[j]) {
-        claim[j] = lf.depth[r];
-        claimant[j] = -2 - static_cast<int>(n);
-      }
-    }
-  }
+  const Claims claims = ClaimPixels(frames, result.depth, W, H, o);
   // Each landmark's pixels that another one claimed go; what is left is its instance
   // (independent per landmark, so in parallel; kept in landmark order).
   std::vector<std::optional<InstanceMask>> instances(frames.size());
 #pragma omp parallel for schedule(dynamic, 1)
   for (std::size_t n = 0; n < frames.size(); ++n) {
-    LandmarkFrame& lf = frames[n];
-    if (!lf.kept) continue;
-    BinaryMask& mask = lf.mask;
-    for (int y = 0; y < lf.roi.h; ++y) {
-      for (int x = 0; x < lf.roi.w; ++x) {
-        const std::size_t r = static_cast<std::size_t>(y) * lf.roi.w + x;
-        if (!mask.pixels[r]) continue;
-        const std::size_t j = all.Index(lf.roi.x0 + x, lf.roi.y0 + y);
-        const int owner = mask.pixels[r] == kCutPixel ? -2 - claimant[j] : claimant[j];
-        const bool mine = owner == static_cast<int>(n);
-        mask.pixels[r] = mine ? 1 : 0;
-      }
-    }
-    const std::int64_t area = mask.Area();
-    if (area < o.min_area_px) continue;
-    const PixelBox local = mask.Box();
-    InstanceMask inst;
-    inst.landmark_index = lf.k;
-    inst.landmark_id = in.scene.landmarks[static_cast<std::size_t>(lf.k)].id;
-    inst.box = {lf.roi.x0 + local.x, lf.roi.y0 + local.y, local.w, local.h};
-    inst.mask = BinaryMask(local.w, local.h);
-    for (int y = 0; y < local.h; ++y) {
-      const std::uint8_t* src = mask.pixels.data() + static_cast<std::size_t>(local.y + y) * mask.width + local.x;
-      std::copy(src, src + local.w, inst.mask.pixels.begin() + static_cast<std::ptrdiff_t>(y) * local.w);
-    }
-    inst.area = area;
-    std::vector<float> ranges, depths;
-    for (std::size_t i = 0; i < lf.points.size(); ++i) {
-      if (!lf.visible[i]) continue;
-      const ProjectedPoint& q = lf.points[i];
-      ranges.push_back(q.depth * std::sqrt(1.0f + q.x * q.x + q.y * q.y));
-      depths.push_back(lf.points[i].depth);
-    }
-    inst.distance_m = Median(ranges);
-    inst.depth_m = Median(depths);
-    inst.visible_points = lf.visible_points;
-    inst.image_points = lf.image_points;
-    inst.visible_fraction = static_cast<double>(lf.visible_points) / lf.image_points;
-    const bool at_border = inst.box.x == 0 || inst.box.y == 0 || inst.box.x + inst.box.w == W ||
-                           inst.box.y + inst.box.h == H;
-    inst.truncated = at_border && lf.image_points < static_cast<int>(lf.points.size());
-    instances[n] = std::move(inst);
+    if (!frames[n].kept) continue;
+    instances[n] = InstanceFromClaims(frames[n], static_cast<int>(n), claims, in.scene, W, H, o);
   }
   for (std::size_t n = 0; n < frames.size(); ++n) {
     if (!frames[n].kept) continue;

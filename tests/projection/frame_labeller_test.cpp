@@ -38,6 +38,13 @@ Landmark MakeLandmark(int id, const std::string& cls, const Eigen::Vector3d& bas
   return l;
 }
 
+// The street's LiDAR: three passes along the road, added to w.map.
+void ScanStreet(World& w) {
+  for (double x : {0.0, 3.0, 6.0}) {
+    w.world.Scan({x, 0.3, 1.73}, -60, 60, 0.08, -24, 26, 0.25, 60.0, w.map);
+  }
+}
+
 // A street: ground, a pole, a tree (trunk + crown, one instance), a far pole, scanned by a LiDAR
 // from three places along the road; then optional boxes (instance 0: cars, walls), scanned on
 // their own, as if they had arrived after the landmarks were mapped (the map holds the whole
@@ -49,9 +56,7 @@ World MakeWorld(const std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>>& 
   w.world.AddCylinder({18, -3, 0}, 0.2, 2.8, kTree);
   w.world.AddSphere({18, -3, 4.2}, 1.8, kTree);
   w.world.AddCylinder({35, 4, 0}, 0.15, 6.0, kFarPole);
-  for (double x : {0.0, 3.0, 6.0}) {
-    w.world.Scan({x, 0.3, 1.73}, -60, 60, 0.08, -24, 26, 0.25, 60.0, w.map);
-  }
+  ScanStreet(w);
   MiniWorld occluders;
   for (const auto& [lo, hi] : boxes) {
     w.world.AddBox(lo, hi, 0);
@@ -348,9 +353,7 @@ TEST(LabelFrame, WhereTwoLandmarksOverlapTheNearerOneGetsThePixels) {
   const Eigen::Vector3d at(17.56, -2.92, 0.0);  // 0.45 m before the trunk's axis
   w.world.AddCylinder(at, 0.1, 4.0, kNearPole);
   w.map = PointCloud();
-  for (double x : {0.0, 3.0, 6.0}) {
-    w.world.Scan({x, 0.3, 1.73}, -60, 60, 0.08, -24, 26, 0.25, 60.0, w.map);
-  }
+  ScanStreet(w);
   w.landmarks.landmarks.push_back(MakeLandmark(kNearPole, "pole", at, 4.0, 0.2));
   const Labelled l = Label(w, Method("hull"));
   const InstanceMask* pole = Find(l.labels, kNearPole);
@@ -383,9 +386,7 @@ TEST(LabelFrame, ANearerLandmarksSplatsDoNotCutTheEdgeOffTheOneBehind) {
   const Eigen::Vector3d at(20.0, 2.18 + 0.12, 0.0);
   w.world.AddCylinder(at, 0.08, 4.0, kNearPole);
   w.map = PointCloud();
-  for (double x : {0.0, 3.0, 6.0}) {
-    w.world.Scan({x, 0.3, 1.73}, -60, 60, 0.08, -24, 26, 0.25, 60.0, w.map);
-  }
+  ScanStreet(w);
   w.landmarks.landmarks.push_back(MakeLandmark(kNearPole, "pole", at, 4.0, 0.16));
   ProjectionOptions o = Method("hull");
   o.splat_scale = 3.0;  // splats well beyond the outline (hole filling between sparse points)
@@ -424,9 +425,7 @@ TEST(LabelFrame, WhereANearerMaskOnlyFillsAGapTheLandmarkSeenThroughItKeepsThePi
   w.world.AddCapsule(at + Eigen::Vector3d(0, -0.18, 3.0), at + Eigen::Vector3d(0, 0.18, 3.0), 0.05,
                      kGantry);
   w.map = PointCloud();
-  for (double x : {0.0, 3.0, 6.0}) {
-    w.world.Scan({x, 0.3, 1.73}, -60, 60, 0.08, -24, 26, 0.25, 60.0, w.map);
-  }
+  ScanStreet(w);
   w.landmarks.landmarks.push_back(MakeLandmark(kGantry, "pole", at, 3.05, 0.44));
   const Labelled l = Label(w, Method("hull"));
   const int W = l.camera.width, H = l.camera.height;
