@@ -296,20 +296,23 @@ std::vector<float> VerticalRowGaps(const std::vector<Eigen::Vector2f>& points,
 BinaryMask CloseColumns(const BinaryMask& mask, int max_gap, int edge_gap) {
   BinaryMask out = mask;
   if (max_gap <= 0) return out;
-  // Each row's first and last set pixel: a pixel between them has the mask on both sides.
-  std::vector<int> first(static_cast<std::size_t>(mask.height), mask.width), last_x(first.size(), -1);
+  // Each row's first and last set pixel: a pixel strictly between them has the mask on both
+  // sides. Only needed when some gaps are left open at the edge.
+  std::vector<int> row_first(static_cast<std::size_t>(mask.height), mask.width);
+  std::vector<int> row_last(row_first.size(), -1);
   if (edge_gap < max_gap) {
     for (int y = 0; y < mask.height; ++y) {
       for (int x = 0; x < mask.width; ++x) {
         if (!mask.at(x, y)) continue;
-        first[static_cast<std::size_t>(y)] = std::min(first[static_cast<std::size_t>(y)], x);
-        last_x[static_cast<std::size_t>(y)] = x;
+        row_first[static_cast<std::size_t>(y)] = std::min(row_first[static_cast<std::size_t>(y)], x);
+        row_last[static_cast<std::size_t>(y)] = x;
       }
     }
   }
   const auto inside = [&](int x, int y0, int y1) {
     for (int y = y0; y <= y1; ++y) {
-      if (x <= first[static_cast<std::size_t>(y)] || x >= last_x[static_cast<std::size_t>(y)]) return false;
+      const auto r = static_cast<std::size_t>(y);
+      if (x <= row_first[r] || x >= row_last[r]) return false;
     }
     return true;
   };
