@@ -230,8 +230,9 @@ void ProcessLandmark(LandmarkFrame& lf, const LandmarkCloud& cloud, const Camera
   const bool concave = hull && o.hull_shape != "convex";
   // Concave hulls: gaps between the body's rows of points. Scan lines project a fixed angle
   // apart, often further than the kernel (set by the point spacing along a line): columns are
-  // closed over the typical gap (at the outline's edge over two line gaps at most), and the top rises by a share of the median gap (the line
-  // spacing itself). Gaps do not depend on the ROI, so they are taken before it.
+  // closed over the typical gap (at the outline's edge over two line gaps at most), and the top
+  // rises by a share of the median gap (the line spacing itself). Gaps do not depend on the
+  // ROI, so they are taken before it.
   float row_gap = 0.0f, edge_gap = 0.0f, line_gap = 0.0f;
   if (concave) {
     std::vector<Eigen::Vector2f> body;
@@ -241,8 +242,8 @@ void ProcessLandmark(LandmarkFrame& lf, const LandmarkCloud& cloud, const Camera
     }
     const std::vector<float> gaps = VerticalRowGaps(body, {kRowGapQuantile, 0.5f});
     row_gap = std::min(gaps[0], static_cast<float>(o.max_kernel_px));
-    edge_gap = std::min(row_gap, kEdgeGapLines * gaps[1]);
     line_gap = std::min(gaps[1], static_cast<float>(o.max_kernel_px));
+    edge_gap = std::min(row_gap, kEdgeGapLines * line_gap);
   }
   const int top_rise = concave ? static_cast<int>(std::lround(o.top_extension * line_gap)) : 0;
 
@@ -478,7 +479,7 @@ std::optional<InstanceMask> InstanceFromClaims(LandmarkFrame& lf, int n, const C
     if (!lf.visible[i]) continue;
     const ProjectedPoint& q = lf.points[i];
     ranges.push_back(q.depth * std::sqrt(1.0f + q.x * q.x + q.y * q.y));
-    depths.push_back(lf.points[i].depth);
+    depths.push_back(q.depth);
   }
   inst.distance_m = Median(ranges);
   inst.depth_m = Median(depths);

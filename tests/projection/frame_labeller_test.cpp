@@ -19,6 +19,7 @@ constexpr int kPole = 1;
 constexpr int kTree = 2;
 constexpr int kFarPole = 3;
 constexpr int kBranchyTree = 4;
+constexpr int kFarTree = 5;  // a world of its own (FarTreeWithLowBranches)
 
 struct World {
   MiniWorld world;
@@ -450,7 +451,6 @@ TEST(LabelFrame, WhereANearerMaskOnlyFillsAGapTheLandmarkSeenThroughItKeepsThePi
 // A bare tree far down the street whose low branches leave its trunk on one side, scanned from
 // ten places along the road (scan lines interleave as in an accumulated map). Points on two
 // branches in one pixel column are a branch spacing apart (about 9 px), three times the lines'.
-constexpr int kFarTree = 5;
 World FarTreeWithLowBranches() {
   World w;
   w.world.AddGround();
