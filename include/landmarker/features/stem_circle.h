@@ -39,6 +39,20 @@ struct StemCircleOptions {
 /// Fits the stem circle to horizontal coordinates (any origin; non-finite points are ignored).
 StemCircle FitStemCircle(const std::vector<Eigen::Vector2d>& xy, const StemCircleOptions& options = {});
 
+/// Refits `circle` (FitStemCircle of xy) to the points' ranges along their rays. origins[i] is
+/// where the LiDAR stood when it measured xy[i] (horizontal; non-finite: unknown). Why: range
+/// noise moves a point along its ray, and on the one-sided arc of a thin stem the distances to
+/// the centre then fit a circle that is too small (simulated lamp posts of 0.14-0.19 m came out
+/// 0.01-0.03 m thin). The refit uses the points within the circle's inlier band that have an
+/// origin outside it, each by its range to the circle's front along its ray (near-tangent rays
+/// by their distance to the circle, as their range is ill-conditioned). `circle` comes back
+/// unchanged when fewer than min_inliers points have an origin, or when the refit does not
+/// settle on a circle near it; otherwise with the new centre, diameter and the RMS of the range
+/// residuals.
+StemCircle RefitStemCircleAlongRays(const std::vector<Eigen::Vector2d>& xy,
+                                    const std::vector<Eigen::Vector2d>& origins,
+                                    const StemCircle& circle, const StemCircleOptions& options = {});
+
 /// Height band of the stem circle above an object's lowest point: above weeds and kerbs at
 /// the foot, below the crowns of most trees [m].
 inline constexpr double kStemBandLow = 0.8;
