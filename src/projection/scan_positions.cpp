@@ -1,6 +1,9 @@
 #include "landmarker/projection/scan_positions.h"
 
+#include <algorithm>
+#include <cmath>
 #include <unordered_set>
+#include <utility>
 
 namespace landmarker {
 
@@ -16,16 +19,46 @@ std::vector<Eigen::Vector3d> ScanPositions(const Drive& drive, const PointCloud&
   return positions;
 }
 
-std::vector<Eigen::Vector3d> ScanPositions(const std::filesystem::path& input,
-                                           const Drive& selected, DatasetOptions dataset,
-                                           PoseOptions poses, const PointCloud& map) {
+namespace {
+
+// The drive at `input` with all its frames, in the map frame of `selected`.
+Drive OpenWholeDrive(const std::filesystem::path& input, const Drive& selected, DatasetOptions dataset,
+                     PoseOptions poses) {
   dataset.frames.clear();
   // A georeferenced drive's frame starts at its first selected fix: keep that one.
   if (selected.origin) {
     const GeoPoint& o = *selected.origin;
     poses.origin = {o.latitude, o.longitude, o.altitude};
   }
-  return ScanPositions(OpenDrive(input, dataset, poses), map);
+  return OpenDrive(input, dataset, poses);
+}
+
+}  // namespace
+
+std::vector<Eigen::Vector3d> ScanPositions(const std::filesystem::path& input,
+                                           const Drive& selected, DatasetOptions dataset,
+                                           PoseOptions poses, const PointCloud& map) {
+  return ScanPositions(OpenWholeDrive(input, selected, std::move(dataset), std::move(poses)), map);
+}
+
+std::vector<Eigen::Vector3d> ScanPositionsByIndex(const Drive& drive, const PointCloud& map) {
+  int last = -1;
+  for (const ScanFrame& scan : drive.scans) last = std::max(last, scan.index);
+  std::vector<Eigen::Vector3d> positions(static_cast<std::size_t>(last + 1),
+                                         Eigen::Vector3d::Constant(std::nan("")));
+  for (const ScanFrame& scan : drive.scans) {
+    if (scan.index < 0) continue;
+    if (const auto pose = MapFromLidarAt(drive, scan.stamp_ns)) {
+      positions[static_cast<std::size_t>(scan.index)] = pose->translation() - map.origin;
+    }
+  }
+  return positions;
+}
+
+std::vector<Eigen::Vector3d> ScanPositionsByIndex(const std::filesystem::path& input,
+                                                  const Drive& selected, DatasetOptions dataset,
+                                                  PoseOptions poses, const PointCloud& map) {
+  return ScanPositionsByIndex(OpenWholeDrive(input, selected, std::move(dataset), std::move(poses)), map);
 }
 
 }  // namespace landmarker

@@ -1,7 +1,7 @@
 // Where the LiDAR stood for a map's scans: the poses of the scans the map holds points of (all
 // scans for a map without a source channel), LiDAR mounting applied, in the map's local
 // coordinates; scans without a pose are left out; a frame selection does not hide scans the
-// map holds.
+// map holds. By index: every scan of the drive at its index, NaN where it has no pose.
 #include "landmarker/projection/scan_positions.h"
 
 #include "sim_cache.h"
@@ -59,6 +59,21 @@ TEST(ScanPositions, NoScansGiveNoPositions) {
   EXPECT_TRUE(ScanPositions(DriveAlongX(), map).empty());  // scan 0 is not the drive's
 }
 
+TEST(ScanPositions, ByIndexEveryScanOfTheDriveAtItsIndexNaNWithoutAPose) {
+  PointCloud map;
+  map.points = {{0, 0, 0}};
+  map.source = {12};
+  map.origin = Eigen::Vector3d(1, 0, 0);
+  const auto by_index = ScanPositionsByIndex(DriveAlongX(), map);
+  ASSERT_EQ(by_index.size(), 14u);
+  for (int k = 0; k < 10; ++k) EXPECT_FALSE(by_index[k].allFinite()) << "no scan " << k;
+  EXPECT_TRUE(by_index[10].isApprox(Eigen::Vector3d(-0.5, 0, 1.7)));
+  EXPECT_TRUE(by_index[11].isApprox(Eigen::Vector3d(0.5, 0, 1.7))) << "not in the map, still a scan";
+  EXPECT_TRUE(by_index[12].isApprox(Eigen::Vector3d(1.5, 0, 1.7)));
+  EXPECT_FALSE(by_index[13].allFinite()) << "scan 13 has no pose";
+  EXPECT_TRUE(ScanPositionsByIndex(Drive{}, map).empty());
+}
+
 TEST(ScanPositions, AFrameSelectionDoesNotHideTheScansOfTheMap) {
   // `label --frames 1:2` with a map built from all frames: scan 0 stood where it stood.
   const test::SimDrive sim = test::CachedSimDrive(3, test::FastSimSettings());
@@ -77,6 +92,9 @@ TEST(ScanPositions, AFrameSelectionDoesNotHideTheScansOfTheMap) {
   EXPECT_TRUE(all[1].isApprox(in_selection[0], 1e-9));
   EXPECT_TRUE(all[2].isApprox(in_selection[1], 1e-9));
   EXPECT_GT((all[0] - all[1]).norm(), 0.5);  // the car moved between scans 0 and 1
+  const auto by_index = ScanPositionsByIndex(sim.drive, selected, some, PoseOptions{}, map);
+  ASSERT_EQ(by_index.size(), 3u);
+  for (int k = 0; k < 3; ++k) EXPECT_TRUE(by_index[k].isApprox(all[k], 1e-9)) << "scan " << k;
 }
 
 }  // namespace

@@ -25,4 +25,14 @@ std::vector<Eigen::Vector3d> ScanPositions(const std::filesystem::path& input,
                                            const Drive& selected, DatasetOptions dataset,
                                            PoseOptions poses, const PointCloud& map);
 
+/// Per scan index (ScanFrame::index, the values of map.source), the LiDAR's position at that
+/// scan in the map's local coordinates; NaN for indices without a scan or a pose. Tells the
+/// stem fit where each map point was measured from (stem_model.h).
+std::vector<Eigen::Vector3d> ScanPositionsByIndex(const Drive& drive, const PointCloud& map);
+
+/// The same for the drive at `input` opened with all its frames, as ScanPositions above.
+std::vector<Eigen::Vector3d> ScanPositionsByIndex(const std::filesystem::path& input,
+                                                  const Drive& selected, DatasetOptions dataset,
+                                                  PoseOptions poses, const PointCloud& map);
+
 }  // namespace landmarker
