@@ -480,10 +480,12 @@ projection:
   stem_fill: true
   # masks include the silhouette of the stem's fitted cylinders (the LiDAR often saw only one side of a pole or trunk)
   stem_silhouette: true
+  # the stem's radius is fitted to the points' ranges along the LiDAR's rays where the map has a source channel (range noise makes a thin pole's plain circle fit thin)
+  stem_along_rays: true
   # hull masks: points within the stem's radius plus this of its axis are drawn by the stem's silhouette only, not hulled (their range noise widened masks); negative = hull them too [m]
   stem_points_margin_m: 0.05
-  # ... only where the stem's silhouette is at least this wide (the fitted radius is good to 1-2 cm, a pixel or more of a far stem) [px]
-  stem_points_min_px: 10.0
+  # ... only where the stem's silhouette is at least this wide (narrower ones are within a pixel of the fitted radius's error) [px]
+  stem_points_min_px: 4.0
   # landmark points from clusters or the cylinder grow into connected map points up to this far (branches, crown edges detect missed); 0 = off [m]
   grow_reach_m: 3.0
   # growth: largest gap between connected map points [m]

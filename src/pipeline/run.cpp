@@ -119,7 +119,8 @@ RunResult RunDrive(const fs::path& input, const fs::path& output, const Config& 
   if (projection.landmark_points == "auto") projection.landmark_points = "clusters";
   const MapIndex index = BuildMapIndex(map, projection);
   const LandmarkScene scene =
-      BuildLandmarkScene(landmarks, map, index, &clusters, projection, ScanPositions(drive, map));
+      BuildLandmarkScene(landmarks, map, index, &clusters, projection, ScanPositions(drive, map),
+                         ScanPositionsByIndex(drive, map));
   result.seconds.emplace_back("label_setup", SecondsSince(stage_start));
   LabelRunSummary summary = LabelDrive(job, index, scene, output, projection, config.labels);
   summary.seconds.insert(summary.seconds.begin(), result.seconds.begin(), result.seconds.end());

@@ -2,6 +2,7 @@
 
 #include "landmarker/core/error.h"
 #include "landmarker/core/log.h"
+#include "landmarker/features/stem_circle.h"
 #include "landmarker/projection/surface_noise.h"
 #include "landmark_growth.h"
 
@@ -14,6 +15,7 @@
 #include <optional>
 #include <set>
 #include <tuple>
+#include <utility>
 
 namespace landmarker {
 namespace {
@@ -243,6 +245,63 @@ std::vector<Eigen::Vector3f> WithoutRange(const std::vector<Eigen::Vector3f>& po
   return out;
 }
 
+// Per point of `points`, where the LiDAR stood when it measured the map point at the same
+// place, for the points in the stem circle's band (stem_circle.h); NaN for the others and
+// where the map does not tell. Empty when the map has no source channel.
+std::vector<Eigen::Vector3f> BandOrigins(const std::vector<Eigen::Vector3f>& points, const MapIndex& index,
+                                         const PointCloud& map,
+                                         const std::vector<Eigen::Vector3d>& by_index) {
+  constexpr float kSamePoint = 1e-3f;  // [m]: landmark points are copies of map points
+  if (!map.has_source() || by_index.empty() || points.empty()) return {};
+  float z_min = std::numeric_limits<float>::infinity();
+  for (const auto& p : points) {
+    if (p.allFinite()) z_min = std::min(z_min, p.z());
+  }
+  const auto in_band = [&](const Eigen::Vector3f& p) {
+    const double above = p.z() - z_min;
+    return p.allFinite() && above >= kStemBandLow && above < kStemBandHigh;
+  };
+  Eigen::Vector3f lo = Eigen::Vector3f::Constant(std::numeric_limits<float>::infinity());
+  Eigen::Vector3f hi = -lo;
+  for (const auto& p : points) {
+    if (!in_band(p)) continue;
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  std::vector<Eigen::Vector3f> origins(points.size(), Eigen::Vector3f::Constant(std::nanf("")));
+  if (!(lo.x() <= hi.x())) return origins;
+  lo.array() -= kSamePoint;
+  hi.array() += kSamePoint;
+  // The map points in the band's box, by x.
+  std::vector<std::pair<float, std::uint32_t>> near;  // (x, position in index.points)
+  for (const MapCell& cell : index.cells) {
+    if ((cell.lo.array() > hi.array()).any() || (cell.hi.array() < lo.array()).any()) continue;
+    for (std::uint32_t j = cell.begin; j < cell.end; ++j) {
+      const Eigen::Vector3f& q = index.points[j];
+      if ((q.array() >= lo.array()).all() && (q.array() <= hi.array()).all()) near.emplace_back(q.x(), j);
+    }
+  }
+  std::sort(near.begin(), near.end());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (!in_band(points[i])) continue;
+    const Eigen::Vector3f& p = points[i];
+    auto it = std::lower_bound(near.begin(), near.end(), std::make_pair(p.x() - kSamePoint, std::uint32_t{0}));
+    float best = kSamePoint * kSamePoint;
+    std::int64_t found = -1;
+    for (; it != near.end() && it->first <= p.x() + kSamePoint; ++it) {
+      const float d2 = (index.points[it->second] - p).squaredNorm();
+      if (d2 <= best) {
+        best = d2;
+        found = it->second;
+      }
+    }
+    if (found < 0) continue;
+    const std::uint32_t scan = map.source[index.map_index[static_cast<std::size_t>(found)]];
+    if (scan < by_index.size() && by_index[scan].allFinite()) origins[i] = by_index[scan].cast<float>();
+  }
+  return origins;
+}
+
 std::size_t CountNonEmpty(const std::vector<LandmarkCloud>& clouds) {
   return static_cast<std::size_t>(
       std::count_if(clouds.begin(), clouds.end(), [](const LandmarkCloud& c) { return !c.points.empty(); }));
@@ -253,7 +312,8 @@ std::size_t CountNonEmpty(const std::vector<LandmarkCloud>& clouds) {
 LandmarkScene BuildLandmarkScene(const LandmarkSet& set, const PointCloud& map,
                                  const MapIndex& index, const PointCloud* clusters,
                                  const ProjectionOptions& options,
-                                 const std::vector<Eigen::Vector3d>& scan_positions) {
+                                 const std::vector<Eigen::Vector3d>& scan_positions,
+                                 const std::vector<Eigen::Vector3d>& scan_positions_by_index) {
   LandmarkScene scene;
   // Landmark coordinates: map frame = local + map_offset; the cloud's local = map - origin.
   const Eigen::Vector3d to_cloud = set.map_offset - map.origin;
@@ -335,7 +395,10 @@ LandmarkScene BuildLandmarkScene(const LandmarkSet& set, const PointCloud& map,
     if (options.stem_silhouette) {
       // Fitted without the grown points: growth takes branches and crown edges, not the stem,
       // and a few of them beside it could end the fitted stem early (KITTI tree #15).
-      clouds[k].stem = FitStemModel(WithoutRange(clouds[k].points, own[k], grown_end[k]));
+      const std::vector<Eigen::Vector3f> fit = WithoutRange(clouds[k].points, own[k], grown_end[k]);
+      clouds[k].stem = FitStemModel(
+          fit, {}, options.stem_along_rays ? BandOrigins(fit, index, map, scan_positions_by_index)
+                                           : std::vector<Eigen::Vector3f>{});
       if (options.stem_points_margin_m >= 0.0 && !clouds[k].stem.empty()) {
         clouds[k].stem_section = StemSectionOf(clouds[k].stem, clouds[k].points, options.stem_points_margin_m);
       }

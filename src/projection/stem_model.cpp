@@ -70,7 +70,8 @@ Eigen::Vector2d LeanOf(const std::vector<Eigen::Vector3f>& band) {
 }  // namespace
 
 std::vector<StemSection> FitStemModel(const std::vector<Eigen::Vector3f>& points,
-                                      const StemModelOptions& o) {
+                                      const StemModelOptions& o,
+                                      const std::vector<Eigen::Vector3f>& origins) {
   float z_min = std::numeric_limits<float>::infinity();
   for (const auto& p : points) {
     if (p.allFinite()) z_min = std::min(z_min, p.z());
@@ -79,11 +80,15 @@ std::vector<StemSection> FitStemModel(const std::vector<Eigen::Vector3f>& points
   // no circle fits upright, the band's lean is taken out and the fit tried again (leans
   // estimated from one-sided arcs are noisy: taking them out everywhere fitted worse circles on
   // the simulated drives). The centre is the axis at the band's middle.
-  std::vector<Eigen::Vector3f> band;
-  for (const auto& p : points) {
+  const bool with_origins = origins.size() == points.size();
+  std::vector<Eigen::Vector3f> band, band_origins;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Eigen::Vector3f& p = points[i];
     if (!p.allFinite()) continue;
     const double above = p.z() - z_min;
-    if (above >= kStemBandLow && above < kStemBandHigh) band.push_back(p);
+    if (above < kStemBandLow || above >= kStemBandHigh) continue;
+    band.push_back(p);
+    if (with_origins) band_origins.push_back(origins[i]);
   }
   const double breast = z_min + 0.5 * (kStemBandLow + kStemBandHigh);
   const auto acceptable = [&](const StemCircle& c) {
@@ -101,6 +106,17 @@ std::vector<StemSection> FitStemModel(const std::vector<Eigen::Vector3f>& points
     lean = LeanOf(band);
     circle = fit(lean);
     if (!acceptable(circle)) return {};
+  }
+  if (with_origins) {
+    // The rays move with the points when the lean is taken out (the same shift for both).
+    std::vector<Eigen::Vector2d> upright, from;
+    for (std::size_t i = 0; i < band.size(); ++i) {
+      const Eigen::Vector2d shift = (band[i].z() - breast) * lean;
+      upright.push_back(band[i].head<2>().cast<double>() - shift);
+      from.push_back(band_origins[i].allFinite() ? Eigen::Vector2d(band_origins[i].head<2>().cast<double>() - shift)
+                                                 : Eigen::Vector2d::Constant(std::nan("")));
+    }
+    circle = RefitStemCircleAlongRays(upright, from, circle);
   }
   const double radius = 0.5 * circle.diameter;
   std::vector<std::vector<Eigen::Vector3f>> slices;

@@ -211,6 +211,7 @@ int MakeLabelledMap(const fs::path& drive_path, const fs::path& out) {
       if (!taken.insert(CellKeyOf(p, voxel)).second) continue;
       map.points.push_back(p.cast<float>());
       map.label.push_back(cloud.label[i]);
+      map.source.push_back(static_cast<std::uint32_t>(scan.index));
     }
   }
   WriteCloud(out, map);

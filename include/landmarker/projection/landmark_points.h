@@ -46,11 +46,14 @@ struct LandmarkScene {
 
 /// Gathers the landmark points. `clusters` may be null (no clusters.pcd). `scan_positions`:
 /// where the LiDAR stood while it scanned the map (ScanPositions); empty: unknown, and growth
-/// keeps grow_step_m for every landmark. Throws ConfigError for landmark_points = clusters
-/// without a clusters cloud or = labels without map labels.
+/// keeps grow_step_m for every landmark. `scan_positions_by_index` (ScanPositionsByIndex),
+/// with the map's source channel, gives the stem fit each point's ray; empty: unknown. Throws
+/// ConfigError for landmark_points = clusters without a clusters cloud or = labels without map
+/// labels.
 LandmarkScene BuildLandmarkScene(const LandmarkSet& set, const PointCloud& map,
                                  const MapIndex& index, const PointCloud* clusters,
                                  const ProjectionOptions& options = {},
-                                 const std::vector<Eigen::Vector3d>& scan_positions = {});
+                                 const std::vector<Eigen::Vector3d>& scan_positions = {},
+                                 const std::vector<Eigen::Vector3d>& scan_positions_by_index = {});
 
 }  // namespace landmarker

@@ -142,15 +142,20 @@ struct ProjectionOptions {
   /// points (projection/stem_model.h): the LiDAR often saw only the side of a pole or trunk
   /// that faced it, and a camera elsewhere sees the far edge too.
   bool stem_silhouette = true;
+  /// The stem's radius is fitted to the points' ranges along the LiDAR's rays where the map
+  /// tells each point's scan (its source channel) and the drive the scan's pose: range noise
+  /// makes the plain circle fit of a thin pole 5-20 % thin (stem_circle.h).
+  bool stem_along_rays = true;
   /// Hull masks: landmark points within the stem's radius plus this of its axis are drawn by
   /// the stem's silhouette alone, not hulled with the rest. A map of many sweeps holds range
   /// noise along the LiDAR's rays; at the edge of the stem the LiDAR saw, those rays graze it,
   /// and a camera elsewhere sees the noise beside the stem, which widened every mask of a near
   /// stem. Negative = hull them as well [m].
   double stem_points_margin_m = 0.05;
-  /// ... only where the stem's silhouette is at least this wide: the fitted radius is good to
-  /// 1-2 cm, a pixel or more of a far stem [px].
-  double stem_points_min_px = 10.0;
+  /// ... only where the stem's silhouette is at least this wide: narrower ones are within a
+  /// pixel of the fit's error (the radius is good to about 5 mm when the map tells each point's
+  /// scan, 1-3 cm thin without), and the hull of the points is the better outline there [px].
+  double stem_points_min_px = 4.0;
   /// Landmark points from clusters or the cylinder grow into the map points connected to them
   /// (detect's clusters miss thin low branches and the lower edge of crowns; the cylinder of a
   /// tree holds only its trunk): map points at most grow_step_m apart, at most grow_reach_m of
@@ -276,14 +281,17 @@ struct ProjectionOptions {
     v.Field("stem_silhouette", stem_silhouette,
             "masks include the silhouette of the stem's fitted cylinders (the LiDAR often saw "
             "only one side of a pole or trunk)");
+    v.Field("stem_along_rays", stem_along_rays,
+            "the stem's radius is fitted to the points' ranges along the LiDAR's rays where the "
+            "map has a source channel (range noise makes a thin pole's plain circle fit thin)");
     v.Field("stem_points_margin_m", stem_points_margin_m,
             "hull masks: points within the stem's radius plus this of its axis are drawn by the "
             "stem's silhouette only, not hulled (their range noise widened masks); negative = "
             "hull them too [m]",
             Bounds{-1.0, 1.0});
     v.Field("stem_points_min_px", stem_points_min_px,
-            "... only where the stem's silhouette is at least this wide (the fitted radius is "
-            "good to 1-2 cm, a pixel or more of a far stem) [px]",
+            "... only where the stem's silhouette is at least this wide (narrower ones are "
+            "within a pixel of the fitted radius's error) [px]",
             Bounds{0.0, 1e4});
     v.Field("grow_reach_m", grow_reach_m,
             "landmark points from clusters or the cylinder grow into connected map points up to "

@@ -48,9 +48,13 @@ struct StemModelOptions {
 };
 
 /// Sections from the lowest to the highest stem point; empty when the landmark has no stem
-/// that a circle fits (a bush, a wall, too few points).
+/// that a circle fits (a bush, a wall, too few points). `origins`: where the LiDAR stood when
+/// it measured each point (parallel to points; non-finite where unknown; empty: all unknown);
+/// with them the breast-height circle is refitted along the rays (RefitStemCircleAlongRays),
+/// which takes out the thin bias that range noise gives a one-sided arc.
 std::vector<StemSection> FitStemModel(const std::vector<Eigen::Vector3f>& points,
-                                      const StemModelOptions& options = {});
+                                      const StemModelOptions& options = {},
+                                      const std::vector<Eigen::Vector3f>& origins = {});
 
 /// Horizontal distance of p from the section's axis at p's height; none outside its height.
 std::optional<float> StemAxisDistance(const StemSection& section, const Eigen::Vector3f& p);
