@@ -12,6 +12,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <numeric>
 #include <optional>
 #include <set>
 #include <tuple>
@@ -383,6 +384,7 @@ LandmarkScene BuildLandmarkScene(const LandmarkSet& set, const PointCloud& map,
   thin.wide_factor = options.thin_part_wide_factor;
   SurfaceNoiseOptions noise;
   noise.radius_m = options.surface_noise_radius_m;
+  std::vector<std::ptrdiff_t> with_rays(clouds.size(), 0);  // stem band points with their ray
 #pragma omp parallel for schedule(dynamic, 1)
   for (std::size_t k = 0; k < clouds.size(); ++k) {
     // Thin parts are judged on the points as measured: the noise shell comes off the surfaces
@@ -396,15 +398,21 @@ LandmarkScene BuildLandmarkScene(const LandmarkSet& set, const PointCloud& map,
       // Fitted without the grown points: growth takes branches and crown edges, not the stem,
       // and a few of them beside it could end the fitted stem early (KITTI tree #15).
       const std::vector<Eigen::Vector3f> fit = WithoutRange(clouds[k].points, own[k], grown_end[k]);
-      clouds[k].stem = FitStemModel(
-          fit, {}, options.stem_along_rays ? BandOrigins(fit, index, map, scan_positions_by_index)
-                                           : std::vector<Eigen::Vector3f>{});
+      const std::vector<Eigen::Vector3f> origins =
+          options.stem_along_rays ? BandOrigins(fit, index, map, scan_positions_by_index)
+                                  : std::vector<Eigen::Vector3f>{};
+      with_rays[k] = std::count_if(origins.begin(), origins.end(),
+                                   [](const Eigen::Vector3f& o) { return o.allFinite(); });
+      clouds[k].stem = FitStemModel(fit, {}, origins);
       if (options.stem_points_margin_m >= 0.0 && !clouds[k].stem.empty()) {
         clouds[k].stem_section = StemSectionOf(clouds[k].stem, clouds[k].points, options.stem_points_margin_m);
       }
     }
   }
   scene.clouds = std::move(clouds);
+  LogDebug("stem fit along the rays: {} band points of {} landmarks with the scan they came from",
+           std::accumulate(with_rays.begin(), with_rays.end(), std::ptrdiff_t{0}),
+           std::count_if(with_rays.begin(), with_rays.end(), [](std::ptrdiff_t n) { return n > 0; }));
   if (scene.fallbacks > 0) {
     LogWarn("{} of {} landmarks had no {} points and use the cylinder rule", scene.fallbacks,
             scene.landmarks.size(), scene.source);

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <unordered_set>
-#include <utility>
 
 namespace landmarker {
 
@@ -17,28 +16,6 @@ std::vector<Eigen::Vector3d> ScanPositions(const Drive& drive, const PointCloud&
     }
   }
   return positions;
-}
-
-namespace {
-
-// The drive at `input` with all its frames, in the map frame of `selected`.
-Drive OpenWholeDrive(const std::filesystem::path& input, const Drive& selected, DatasetOptions dataset,
-                     PoseOptions poses) {
-  dataset.frames.clear();
-  // A georeferenced drive's frame starts at its first selected fix: keep that one.
-  if (selected.origin) {
-    const GeoPoint& o = *selected.origin;
-    poses.origin = {o.latitude, o.longitude, o.altitude};
-  }
-  return OpenDrive(input, dataset, poses);
-}
-
-}  // namespace
-
-std::vector<Eigen::Vector3d> ScanPositions(const std::filesystem::path& input,
-                                           const Drive& selected, DatasetOptions dataset,
-                                           PoseOptions poses, const PointCloud& map) {
-  return ScanPositions(OpenWholeDrive(input, selected, std::move(dataset), std::move(poses)), map);
 }
 
 std::vector<Eigen::Vector3d> ScanPositionsByIndex(const Drive& drive, const PointCloud& map) {
@@ -55,10 +32,15 @@ std::vector<Eigen::Vector3d> ScanPositionsByIndex(const Drive& drive, const Poin
   return positions;
 }
 
-std::vector<Eigen::Vector3d> ScanPositionsByIndex(const std::filesystem::path& input,
-                                                  const Drive& selected, DatasetOptions dataset,
-                                                  PoseOptions poses, const PointCloud& map) {
-  return ScanPositionsByIndex(OpenWholeDrive(input, selected, std::move(dataset), std::move(poses)), map);
+Drive OpenWholeDrive(const std::filesystem::path& input, const Drive& selected, DatasetOptions dataset,
+                     PoseOptions poses) {
+  dataset.frames.clear();
+  // A georeferenced drive's frame starts at its first selected fix: keep that one.
+  if (selected.origin) {
+    const GeoPoint& o = *selected.origin;
+    poses.origin = {o.latitude, o.longitude, o.altitude};
+  }
+  return OpenDrive(input, dataset, poses);
 }
 
 }  // namespace landmarker

@@ -85,14 +85,15 @@ TEST(ScanPositions, AFrameSelectionDoesNotHideTheScansOfTheMap) {
   some.frames = "1:2";
   const Drive selected = OpenDrive(sim.drive, some);
   const auto in_selection = ScanPositions(selected, map);
-  const auto all = ScanPositions(sim.drive, selected, some, PoseOptions{}, map);
+  const Drive whole = OpenWholeDrive(sim.drive, selected, some, PoseOptions{});
+  const auto all = ScanPositions(whole, map);
   ASSERT_EQ(in_selection.size(), 2u);
   ASSERT_EQ(all.size(), 3u);
   // In the selection's map frame (its ENU plane starts at frame 1's fix).
   EXPECT_TRUE(all[1].isApprox(in_selection[0], 1e-9));
   EXPECT_TRUE(all[2].isApprox(in_selection[1], 1e-9));
   EXPECT_GT((all[0] - all[1]).norm(), 0.5);  // the car moved between scans 0 and 1
-  const auto by_index = ScanPositionsByIndex(sim.drive, selected, some, PoseOptions{}, map);
+  const auto by_index = ScanPositionsByIndex(whole, map);
   ASSERT_EQ(by_index.size(), 3u);
   for (int k = 0; k < 3; ++k) EXPECT_TRUE(by_index[k].isApprox(all[k], 1e-9)) << "scan " << k;
 }

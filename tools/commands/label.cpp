@@ -130,14 +130,14 @@ int RunLabel(Invocation& invocation) {
   start = Clock::now();
   // A given map may hold scans outside --frames (built from the whole drive): their positions
   // set the growth steps too, so a frame range is labelled as in a run over all frames.
-  const bool whole_drive = !map_path.empty() && !config.dataset.frames.empty();
-  const std::vector<Eigen::Vector3d> scan_positions =
-      whole_drive ? ScanPositions(input, drive, config.dataset, config.poses, map) : ScanPositions(drive, map);
-  const std::vector<Eigen::Vector3d> by_index =
-      whole_drive ? ScanPositionsByIndex(input, drive, config.dataset, config.poses, map)
-                  : ScanPositionsByIndex(drive, map);
-  const LandmarkScene scene = BuildLandmarkScene(landmarks, map, index, clusters ? &*clusters : nullptr,
-                                                 config.projection, scan_positions, by_index);
+  std::optional<Drive> whole;
+  if (!map_path.empty() && !config.dataset.frames.empty()) {
+    whole = OpenWholeDrive(input, drive, config.dataset, config.poses);
+  }
+  const Drive& scanned = whole ? *whole : drive;
+  const LandmarkScene scene =
+      BuildLandmarkScene(landmarks, map, index, clusters ? &*clusters : nullptr, config.projection,
+                         ScanPositions(scanned, map), ScanPositionsByIndex(scanned, map));
   seconds.emplace_back("landmark_points", SecondsSince(start));
   LogInfo("map index: {} points in {} cells, median footprint {:.3f} m; {} landmarks ({} points)",
           index.size(), index.cells.size(), index.median_footprint, scene.landmarks.size(), scene.source);

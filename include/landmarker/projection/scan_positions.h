@@ -17,22 +17,16 @@ namespace landmarker {
 /// map frame minus map.origin), in scan order. Scans without a pose are left out.
 std::vector<Eigen::Vector3d> ScanPositions(const Drive& drive, const PointCloud& map);
 
-/// The same for the drive at `input` opened with all its frames (dataset.frames ignored), in
-/// the map frame of `selected`, the same drive opened with a frame selection: a map built from
-/// the whole drive holds scans outside the frames a run labels, and those scans count too.
-/// Throws what OpenDrive throws.
-std::vector<Eigen::Vector3d> ScanPositions(const std::filesystem::path& input,
-                                           const Drive& selected, DatasetOptions dataset,
-                                           PoseOptions poses, const PointCloud& map);
-
 /// Per scan index (ScanFrame::index, the values of map.source), the LiDAR's position at that
 /// scan in the map's local coordinates; NaN for indices without a scan or a pose. Tells the
 /// stem fit where each map point was measured from (stem_model.h).
 std::vector<Eigen::Vector3d> ScanPositionsByIndex(const Drive& drive, const PointCloud& map);
 
-/// The same for the drive at `input` opened with all its frames, as ScanPositions above.
-std::vector<Eigen::Vector3d> ScanPositionsByIndex(const std::filesystem::path& input,
-                                                  const Drive& selected, DatasetOptions dataset,
-                                                  PoseOptions poses, const PointCloud& map);
+/// The drive at `input` opened with all its frames (dataset.frames ignored), in the map frame
+/// of `selected`, the same drive opened with a frame selection: a map built from the whole
+/// drive holds scans outside the frames a run labels, and their positions count too (pass it
+/// to the functions above). Throws what OpenDrive throws.
+Drive OpenWholeDrive(const std::filesystem::path& input, const Drive& selected, DatasetOptions dataset,
+                     PoseOptions poses);
 
 }  // namespace landmarker
