@@ -68,17 +68,19 @@ bool Solve(const std::vector<Ray>& rays, Eigen::Vector3d& x) {
     if (ldlt.info() != Eigen::Success || !ldlt.isPositive()) return false;
     Eigen::Vector3d delta = ldlt.solve(-jtr);
     if (!delta.allFinite()) return false;
-    bool improved = false;
-    for (int h = 0; h < kMaxHalvings && !improved; ++h, delta *= 0.5) {
+    // The longest of delta, delta / 2, delta / 4, ... that lowers the cost.
+    double taken = 0.0;
+    for (int h = 0; h < kMaxHalvings; ++h, delta *= 0.5) {
       const Eigen::Vector3d next = x + delta;
       const double next_cost = next.z() > 0.0 ? Cost(rays, next) : cost + 1.0;
       if (next_cost <= cost) {
         x = next;
         cost = next_cost;
-        improved = true;
+        taken = delta.norm();
+        break;
       }
     }
-    if (!improved || delta.norm() < 1e-8) break;
+    if (taken < 1e-8) break;  // no step lowered the cost, or the last one was negligible
   }
   return x.allFinite() && x.z() > 0.0;
 }
