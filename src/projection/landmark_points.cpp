@@ -248,12 +248,13 @@ std::vector<Eigen::Vector3f> WithoutRange(const std::vector<Eigen::Vector3f>& po
 
 // Per point of `points`, where the LiDAR stood when it measured the map point at the same
 // place, for the points in the stem circle's band (stem_circle.h); NaN for the others and
-// where the map does not tell. Empty when the map has no source channel.
+// where the map does not tell. Empty when the map has no source channel (or one that is not
+// parallel to its points).
 std::vector<Eigen::Vector3f> BandOrigins(const std::vector<Eigen::Vector3f>& points, const MapIndex& index,
                                          const PointCloud& map,
                                          const std::vector<Eigen::Vector3d>& by_index) {
   constexpr float kSamePoint = 1e-3f;  // [m]: landmark points are copies of map points
-  if (!map.has_source() || by_index.empty() || points.empty()) return {};
+  if (map.source.size() != map.size() || by_index.empty() || points.empty()) return {};
   float z_min = std::numeric_limits<float>::infinity();
   for (const auto& p : points) {
     if (p.allFinite()) z_min = std::min(z_min, p.z());

@@ -86,6 +86,9 @@ TEST(StemAlongRays, AMapWithoutSourcesOrPositionsFitsAsBefore) {
   EXPECT_EQ(StemRadius(d, no_pose), without) << "no scan with a pose";
   for (auto& s : d.map.source) s += 6;
   EXPECT_EQ(StemRadius(d, d.positions), without) << "scans 6-11 unknown";
+  for (auto& s : d.map.source) s -= 6;
+  d.map.source.resize(d.map.size() / 2);
+  EXPECT_EQ(StemRadius(d, d.positions), without) << "a source channel for half the points";
   d.map.source.clear();
   EXPECT_EQ(StemRadius(d, d.positions), without) << "no source channel";
 }
