@@ -2,7 +2,6 @@
 
 #include "landmarker/core/error.h"
 #include "landmarker/core/log.h"
-#include "landmarker/features/stem_circle.h"
 #include "landmarker/projection/surface_noise.h"
 #include "landmark_growth.h"
 
@@ -247,7 +246,7 @@ std::vector<Eigen::Vector3f> WithoutRange(const std::vector<Eigen::Vector3f>& po
 }
 
 // Per point of `points`, where the LiDAR stood when it measured the map point at the same
-// place, for the points in the stem circle's band (stem_circle.h); NaN for the others and
+// place, for the points in the stem circle's band (StemBandOf); NaN for the others and
 // where the map does not tell. Empty when the map has no source channel (or one that is not
 // parallel to its points).
 std::vector<Eigen::Vector3f> BandOrigins(const std::vector<Eigen::Vector3f>& points, const MapIndex& index,
@@ -255,23 +254,15 @@ std::vector<Eigen::Vector3f> BandOrigins(const std::vector<Eigen::Vector3f>& poi
                                          const std::vector<Eigen::Vector3d>& by_index) {
   constexpr float kSamePoint = 1e-3f;  // [m]: landmark points are copies of map points
   if (map.source.size() != map.size() || by_index.empty() || points.empty()) return {};
-  float z_min = std::numeric_limits<float>::infinity();
-  for (const auto& p : points) {
-    if (p.allFinite()) z_min = std::min(z_min, p.z());
-  }
-  const auto in_band = [&](const Eigen::Vector3f& p) {
-    const double above = p.z() - z_min;
-    return p.allFinite() && above >= kStemBandLow && above < kStemBandHigh;
-  };
+  const StemBand band = StemBandOf(points);
   Eigen::Vector3f lo = Eigen::Vector3f::Constant(std::numeric_limits<float>::infinity());
   Eigen::Vector3f hi = -lo;
-  for (const auto& p : points) {
-    if (!in_band(p)) continue;
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
+  for (const std::size_t i : band.indices) {
+    lo = lo.cwiseMin(points[i]);
+    hi = hi.cwiseMax(points[i]);
   }
   std::vector<Eigen::Vector3f> origins(points.size(), Eigen::Vector3f::Constant(std::nanf("")));
-  if (!(lo.x() <= hi.x())) return origins;
+  if (band.indices.empty()) return origins;
   lo.array() -= kSamePoint;
   hi.array() += kSamePoint;
   // The map points in the band's box, by x.
@@ -284,8 +275,7 @@ std::vector<Eigen::Vector3f> BandOrigins(const std::vector<Eigen::Vector3f>& poi
     }
   }
   std::sort(near.begin(), near.end());
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    if (!in_band(points[i])) continue;
+  for (const std::size_t i : band.indices) {
     const Eigen::Vector3f& p = points[i];
     auto it = std::lower_bound(near.begin(), near.end(), std::make_pair(p.x() - kSamePoint, std::uint32_t{0}));
     float best = kSamePoint * kSamePoint;

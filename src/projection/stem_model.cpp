@@ -69,34 +69,40 @@ Eigen::Vector2d LeanOf(const std::vector<Eigen::Vector3f>& band) {
 
 }  // namespace
 
+StemBand StemBandOf(const std::vector<Eigen::Vector3f>& points) {
+  StemBand band;
+  band.z_min = std::numeric_limits<float>::infinity();
+  for (const auto& p : points) {
+    if (p.allFinite()) band.z_min = std::min(band.z_min, p.z());
+  }
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Eigen::Vector3f& p = points[i];
+    if (!p.allFinite()) continue;
+    const double above = p.z() - band.z_min;
+    if (above >= kStemBandLow && above < kStemBandHigh) band.indices.push_back(i);
+  }
+  return band;
+}
+
 std::vector<StemSection> FitStemModel(const std::vector<Eigen::Vector3f>& points,
                                       const StemModelOptions& o,
                                       const std::vector<Eigen::Vector3f>& origins) {
-  float z_min = std::numeric_limits<float>::infinity();
-  for (const auto& p : points) {
-    if (p.allFinite()) z_min = std::min(z_min, p.z());
-  }
   // The breast-height circle. A leaning trunk smears its circle over the band's 1.4 m, so when
   // no circle fits upright, the band's lean is taken out and the fit tried again (leans
   // estimated from one-sided arcs are noisy: taking them out everywhere fitted worse circles on
   // the simulated drives). The centre is the axis at the band's middle.
-  const bool with_origins = origins.size() == points.size();
-  std::vector<Eigen::Vector3f> band, band_origins;
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    const Eigen::Vector3f& p = points[i];
-    if (!p.allFinite()) continue;
-    const double above = p.z() - z_min;
-    if (above < kStemBandLow || above >= kStemBandHigh) continue;
-    band.push_back(p);
-    if (with_origins) band_origins.push_back(origins[i]);
-  }
+  const StemBand band_of = StemBandOf(points);
+  const float z_min = band_of.z_min;
+  std::vector<Eigen::Vector3f> band;
+  band.reserve(band_of.indices.size());
+  for (const std::size_t i : band_of.indices) band.push_back(points[i]);
   const double breast = z_min + 0.5 * (kStemBandLow + kStemBandHigh);
   const auto acceptable = [&](const StemCircle& c) {
     return c.valid && c.arc_deg >= o.min_arc_deg && c.diameter <= o.max_diameter_m && c.rms <= o.max_rms_m;
   };
+  std::vector<Eigen::Vector2d> upright;  // the band's xy with `lean` taken out (the last fit's)
   const auto fit = [&](const Eigen::Vector2d& lean) {
-    std::vector<Eigen::Vector2d> upright;
-    upright.reserve(band.size());
+    upright.clear();
     for (const auto& p : band) upright.push_back(p.head<2>().cast<double>() - (p.z() - breast) * lean);
     return FitStemCircle(upright);
   };
@@ -107,14 +113,15 @@ std::vector<StemSection> FitStemModel(const std::vector<Eigen::Vector3f>& points
     circle = fit(lean);
     if (!acceptable(circle)) return {};
   }
-  if (with_origins) {
+  if (origins.size() == points.size()) {
     // The rays move with the points when the lean is taken out (the same shift for both).
-    std::vector<Eigen::Vector2d> upright, from;
-    for (std::size_t i = 0; i < band.size(); ++i) {
-      const Eigen::Vector2d shift = (band[i].z() - breast) * lean;
-      upright.push_back(band[i].head<2>().cast<double>() - shift);
-      from.push_back(band_origins[i].allFinite() ? Eigen::Vector2d(band_origins[i].head<2>().cast<double>() - shift)
-                                                 : Eigen::Vector2d::Constant(std::nan("")));
+    std::vector<Eigen::Vector2d> from;
+    from.reserve(band.size());
+    for (std::size_t n = 0; n < band.size(); ++n) {
+      const Eigen::Vector3f& origin = origins[band_of.indices[n]];
+      from.push_back(origin.allFinite()
+                         ? Eigen::Vector2d(origin.head<2>().cast<double>() - (band[n].z() - breast) * lean)
+                         : Eigen::Vector2d::Constant(std::nan("")));
     }
     circle = RefitStemCircleAlongRays(upright, from, circle);
   }

@@ -19,6 +19,7 @@
 
 #include <Eigen/Core>
 
+#include <cstddef>
 #include <optional>
 #include <vector>
 
@@ -55,6 +56,14 @@ struct StemModelOptions {
 std::vector<StemSection> FitStemModel(const std::vector<Eigen::Vector3f>& points,
                                       const StemModelOptions& options = {},
                                       const std::vector<Eigen::Vector3f>& origins = {});
+
+/// The points FitStemModel fits its breast-height circle to: those kStemBandLow-kStemBandHigh
+/// (stem_circle.h) above the lowest finite point.
+struct StemBand {
+  float z_min = 0.0f;                ///< the lowest finite point's z [m]; +inf when none
+  std::vector<std::size_t> indices;  ///< of the points in the band, in order
+};
+StemBand StemBandOf(const std::vector<Eigen::Vector3f>& points);
 
 /// Horizontal distance of p from the section's axis at p's height; none outside its height.
 std::optional<float> StemAxisDistance(const StemSection& section, const Eigen::Vector3f& p);
