@@ -494,7 +494,7 @@ projection:
   grow_step_per_range: 0.011
   # growth: only into points this high above the landmark's base or the level ground around it, where lower (keeps ground, hedges, cars and weeds out) [m]
   grow_min_height_m: 1.5
-  # growth also starts from the fitted stem's surface and passes planar points near it (branches leaving the trunk's unseen side)
+  # growth also starts from the fitted stem's surface and passes planar points near it, and takes points up to a radius plus a step off the side of the stem no scan saw (branches leaving the trunk's unseen side)
   grow_from_stem: true
   # distorted cameras: keep points up to this factor x the image corners' normalised radius (and only where the distortion is monotonic) [-]
   distortion_radius_factor: 1.15

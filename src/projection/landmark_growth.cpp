@@ -84,6 +84,44 @@ bool NearStem(const std::vector<StemSection>& stem, const Eigen::Vector3f& p) {
   return false;
 }
 
+// The map points among `cubes` that stand off the side of the stem no scan position saw, within
+// a radius plus a step of its surface. A branch that leaves that side is hidden near its root by
+// the trunk itself (from wherever the LiDAR stood the root lies behind the trunk), so its first
+// seen points may start up to a radius further out than one step (simulated drive 1: tree GT
+// 18's low branch is first seen 0.41 m from its 0.2 m trunk's surface). The surface point
+// facing direction d from the axis is seen from a scan position s when d . (s - axis) > radius.
+// None without scan positions: nothing then tells the unseen side.
+std::vector<std::uint32_t> HiddenRootPoints(
+    const std::vector<StemSection>& stem,
+    const std::unordered_map<std::uint64_t, std::vector<std::uint32_t>>& cubes,
+    const MapIndex& index, float step, const std::vector<Eigen::Vector3d>& scan_positions) {
+  std::vector<std::uint32_t> found;
+  if (stem.empty() || scan_positions.empty()) return found;
+  for (const auto& [key, members] : cubes) {
+    for (const std::uint32_t i : members) {
+      const Eigen::Vector3f& p = index.points[i];
+      for (const StemSection& s : stem) {
+        if (!(p.z() >= s.bottom.z() && p.z() <= s.top.z())) continue;
+        const float t = (p.z() - s.bottom.z()) / std::max(s.top.z() - s.bottom.z(), 1e-6f);
+        const Eigen::Vector2f axis =
+            s.bottom.head<2>() + t * (s.top.head<2>() - s.bottom.head<2>());
+        const Eigen::Vector2f off = p.head<2>() - axis;
+        const float distance = off.norm();
+        if (distance > 2.0f * s.radius + step || distance <= 0.0f) break;
+        const Eigen::Vector2f d = off / distance;
+        const bool seen =
+            std::any_of(scan_positions.begin(), scan_positions.end(), [&](const Eigen::Vector3d& q) {
+              return d.dot(q.head<2>().cast<float>() - axis) > s.radius;
+            });
+        if (!seen) found.push_back(i);
+        break;
+      }
+    }
+  }
+  std::sort(found.begin(), found.end());  // cubes are unordered: keep the growth deterministic
+  return found;
+}
+
 // The growth step of one landmark: step_m, or longer where the LiDAR was never near it. Scan
 // lines lie a fixed angle apart, so far from every scan position a branch's points do too
 // (simulated drive 2: tree GT 27, 48 m from the nearest scan, has its low branch's map points
@@ -102,7 +140,8 @@ float StepFor(const Landmark& landmark, const std::vector<Eigen::Vector3d>& scan
 std::vector<std::uint32_t> GrowOne(const LandmarkCloud& cloud, const Landmark& landmark,
                                    const MapIndex& index,
                                    const std::unordered_set<std::uint64_t>& owned,
-                                   const GrowthOptions& o, float step) {
+                                   const GrowthOptions& o, float step,
+                                   const std::vector<Eigen::Vector3d>& scan_positions) {
   const int hops = static_cast<int>(std::ceil(o.reach_m / step - 1e-9));
   const Eigen::Vector3f pad = Eigen::Vector3f::Constant(static_cast<float>(o.reach_m));
   const Eigen::Vector3f lo = cloud.lo - pad, hi = cloud.hi + pad;
@@ -136,6 +175,9 @@ std::vector<std::uint32_t> GrowOne(const LandmarkCloud& cloud, const Landmark& l
   queue.reserve(cloud.points.size());
   for (const auto& p : cloud.points) queue.emplace_back(p, 0);
   for (const auto& p : StemSurfaceSeeds(stem, step)) queue.emplace_back(p, 0);
+  for (const std::uint32_t i : HiddenRootPoints(stem, cubes, index, step, scan_positions)) {
+    if (taken.insert(i).second) queue.emplace_back(index.points[i], 1);
+  }
   for (std::size_t q = 0; q < queue.size(); ++q) {
     const Eigen::Vector3f p = queue[q].first;
     const int hop = queue[q].second;
@@ -176,7 +218,7 @@ void GrowLandmarkClouds(std::vector<LandmarkCloud>& clouds, const std::vector<La
   for (std::size_t k = 0; k < clouds.size(); ++k) {
     if (clouds[k].points.empty() || clouds[k].source == "labels") continue;
     grown[k] = GrowOne(clouds[k], landmarks[k], index, owned, options,
-                       StepFor(landmarks[k], scan_positions, options));
+                       StepFor(landmarks[k], scan_positions, options), scan_positions);
   }
   for (std::size_t k = 0; k < clouds.size(); ++k) {
     LandmarkCloud& cloud = clouds[k];

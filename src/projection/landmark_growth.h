@@ -11,7 +11,9 @@
 // the landmark's points (stem_model.h), and passes through, without taking, the planar points
 // near that stem: a branch that leaves a trunk on the side the LiDAR did not see starts a
 // trunk's width from every map point of the trunk, beyond voxels that its root and the trunk's
-// edge make planar. A landmark's step is step_m, or step_per_range times its distance from the
+// edge make planar; and where the scan positions show a side of the stem that no scan saw, the
+// map points off that side up to a radius plus a step from the stem's surface are taken too (the
+// trunk hides the branch near its root from everywhere). A landmark's step is step_m, or step_per_range times its distance from the
 // nearest scan position where that is longer: the drive's LiDAR saw a far landmark with scan
 // lines that far apart, and a branch that crosses them has its points further apart still.
 #include "landmarker/projection/landmark_points.h"
@@ -29,7 +31,8 @@ struct GrowthOptions {
 };
 
 /// Appends to each cloud (of landmarks[k]) the map points it grows into. `scan_positions`:
-/// where the LiDAR stood (scan_positions.h); empty: every landmark's step is step_m.
+/// where the LiDAR stood (scan_positions.h); empty: every landmark's step is step_m, and no
+/// side of a stem counts as unseen.
 /// Deterministic.
 void GrowLandmarkClouds(std::vector<LandmarkCloud>& clouds, const std::vector<Landmark>& landmarks,
                         const MapIndex& index, const GrowthOptions& options,

@@ -344,9 +344,12 @@ TEST(LandmarkGrowth, AFarLandmarkStepsAsFarAsTheScanLinesLieApart) {
 }
 
 TEST(LandmarkGrowth, ALandmarkNearTheScansKeepsTheFixedStep) {
-  // The street's scans stand 2-10 m from its landmarks: 0.011 x that is below 0.2 m.
+  // The street's scans stand 2-10 m from its landmarks: 0.011 x that is below 0.2 m. (Growth
+  // from the stem is off: with scan positions it also starts from points off the trunk's
+  // unseen side, tested below.)
   const Street s = MakeStreet();
-  const ProjectionOptions o = Cylinder(3.0);
+  ProjectionOptions o = Cylinder(3.0);
+  o.grow_from_stem = false;
   const MapIndex index = BuildMapIndex(s.map, o);
   const std::vector<Eigen::Vector3d> scans = {{2.0, 1.0, 1.73}, {5.0, 1.0, 1.73}, {8.0, 1.0, 1.73}};
   const LandmarkScene without = BuildLandmarkScene(s.landmarks, s.map, index, nullptr, o);
@@ -355,6 +358,73 @@ TEST(LandmarkGrowth, ALandmarkNearTheScansKeepsTheFixedStep) {
   for (std::size_t k = 0; k < with.clouds.size(); ++k) {
     EXPECT_EQ(with.clouds[k].points, without.clouds[k].points);
   }
+}
+
+// A trunk the street's scans see from the -x side only, and a branch whose first map points
+// lie `gap` m beyond the trunk's surface, leaving it towards `direction` (the part nearer the
+// trunk is not in the map: from every scan position it lies behind the trunk).
+struct BranchBehindTrunk {
+  PointCloud map;
+  LandmarkSet landmarks;
+  std::size_t branch_in_map = 0;
+};
+
+constexpr double kTrunkRadius = 0.2;
+
+BranchBehindTrunk MakeBranchBehindTrunk(const Eigen::Vector3d& direction, double gap) {
+  MiniWorld w;
+  w.AddGround();
+  w.AddCylinder(kTreeBase, kTrunkRadius, 3.5, kTree);
+  const Eigen::Vector3d d = direction.normalized();
+  const double from = kTrunkRadius + gap;
+  w.AddCapsule(kTreeBase + from * d + Eigen::Vector3d(0, 0, 2.0),
+               kTreeBase + (from + 1.2) * d + Eigen::Vector3d(0, 0, 2.6), 0.03, kTree);
+  BranchBehindTrunk b;
+  b.map = ScanFromTheStreet(w);
+  b.landmarks.landmarks = {TreeByItsTrunk(3.5, 1.75)};
+  for (std::size_t i = 0; i < b.map.size(); ++i) {
+    const bool on_branch = RadiusFromTrunk(b.map.points[i]) > from - 0.05;
+    b.branch_in_map += InstanceOf(b.map, i) == kTree && on_branch ? 1 : 0;
+  }
+  return b;
+}
+
+// The tree's points beyond 0.3 m of its axis once grown (its branch; each must be the tree's).
+std::size_t GrownBranchPoints(const BranchBehindTrunk& b, bool with_scans) {
+  const std::vector<Eigen::Vector3d> scans = {{2.0, 1.0, 1.73}, {5.0, 1.0, 1.73}, {8.0, 1.0, 1.73}};
+  const ProjectionOptions o = Cylinder(3.0);
+  const MapIndex index = BuildMapIndex(b.map, o);
+  const std::vector<Eigen::Vector3d> none;
+  const LandmarkScene scene =
+      BuildLandmarkScene(b.landmarks, b.map, index, nullptr, o, with_scans ? scans : none);
+  std::vector<Eigen::Vector3f> branch;
+  for (const auto& p : scene.clouds[0].points) {
+    if (RadiusFromTrunk(p) > 0.3) branch.push_back(p);
+  }
+  for (int id : InstancesOf(b.map, branch)) EXPECT_EQ(id, kTree);
+  return branch.size();
+}
+
+TEST(LandmarkGrowth, ABranchFirstSeenARadiusBeyondAStepGrowsFromTheTrunksUnseenSide) {
+  // Simulated drive 1's tree GT 18: its low branch is first seen 0.41 m from the surface of its
+  // 0.2 m trunk, further than a step (0.2 m) from the fitted stem. From every scan position
+  // that part of the branch lies behind the trunk, so growth may start that far out on the
+  // side no scan saw (up to a radius plus a step): detected masks' box IoU 0.54 -> 0.92.
+  const Eigen::Vector3d unseen(1.0, -0.5, 0.0), seen(-1.0, -0.5, 0.0);
+  const BranchBehindTrunk behind = MakeBranchBehindTrunk(unseen, 0.35);
+  ASSERT_GT(behind.branch_in_map, 20u);
+  EXPECT_GE(GrownBranchPoints(behind, true), 0.8 * static_cast<double>(behind.branch_in_map));
+  // Without scan positions nothing tells the unseen side: the gap is more than a step.
+  EXPECT_EQ(GrownBranchPoints(behind, false), 0u);
+  // The same gap on the side the scans saw: the branch's root would be in the map, so the
+  // branch is something else's.
+  const BranchBehindTrunk in_front = MakeBranchBehindTrunk(seen, 0.35);
+  ASSERT_GT(in_front.branch_in_map, 20u);
+  EXPECT_EQ(GrownBranchPoints(in_front, true), 0u);
+  // Behind, but further than a radius plus a step.
+  const BranchBehindTrunk far = MakeBranchBehindTrunk(unseen, 0.5);
+  ASSERT_GT(far.branch_in_map, 20u);
+  EXPECT_EQ(GrownBranchPoints(far, true), 0u);
 }
 
 TEST(LandmarkGrowth, IsDeterministic) {

@@ -178,7 +178,11 @@ struct ProjectionOptions {
   /// Growth starts from the surface of the landmark's fitted stem as well, and passes through
   /// (without taking) planar map points within two radii of it: a branch that leaves a trunk on
   /// the side the LiDAR did not see starts a trunk's width away from every map point of the
-  /// trunk, in voxels its root and the trunk's edge make planar [-].
+  /// trunk, in voxels its root and the trunk's edge make planar. With the scan positions, map
+  /// points off the side of the stem that no scan position saw are taken up to a radius plus a
+  /// step from its surface: the trunk hides such a branch near its root from everywhere
+  /// (simulated drive 1, tree GT 18, first seen 0.41 m out: detected masks' box IoU 0.54 ->
+  /// 0.92) [-].
   bool grow_from_stem = true;
   /// Distorted cameras: accept points whose normalised radius is at most this factor times the
   /// radius of the image corners (and where the distortion polynomial is still monotonic) [-].
@@ -310,7 +314,8 @@ struct ProjectionOptions {
             "around it, where lower (keeps ground, hedges, cars and weeds out) [m]",
             Bounds{0.0, 20.0});
     v.Field("grow_from_stem", grow_from_stem,
-            "growth also starts from the fitted stem's surface and passes planar points near it "
+            "growth also starts from the fitted stem's surface and passes planar points near it, "
+            "and takes points up to a radius plus a step off the side of the stem no scan saw "
             "(branches leaving the trunk's unseen side)");
     v.Field("distortion_radius_factor", distortion_radius_factor,
             "distorted cameras: keep points up to this factor x the image corners' normalised "
