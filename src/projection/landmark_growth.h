@@ -6,7 +6,8 @@
 // min_height_m above its base, or above the level ground around the base where that is lower (a
 // far tree's cluster may start at its low branches; ground, kerbs, hedges, parked cars and
 // weeds at its foot stay out),
-// are not on a flat surface (the map index's planar voxels: walls, roofs) and lie in no other
+// are not on a flat surface (the map index's planar voxels: walls, roofs; a voxel whose points
+// lie along a line, one side of a thin branch, is no wall) and lie in no other
 // landmark's voxels. With from_stem, growth also starts from the surface of the stem fitted to
 // the landmark's points (stem_model.h), and passes through, without taking, the planar points
 // near that stem: a branch that leaves a trunk on the side the LiDAR did not see starts a

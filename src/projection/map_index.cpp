@@ -55,10 +55,13 @@ constexpr std::size_t kReliableCount = 6;
 
 // A voxel is planar when its smallest spread is below this fraction of the middle one.
 constexpr double kPlanarRatio = 0.1;
+// ... and linear when its middle spread is below this fraction of the largest one.
+constexpr double kLinearRatio = 0.05;
 
 struct VoxelSurface {
   double spacing = 0.0;
   Eigen::Vector3f normal = Eigen::Vector3f::Zero();
+  bool linear = false;
 };
 
 // Mean spacing of the points of one voxel: the area they cover (from their covariance: a
@@ -94,6 +97,7 @@ VoxelSurface VoxelEstimate(const std::vector<Eigen::Vector3f>& points,
   if (l2 > 0.0 && l3 < kPlanarRatio * l2) {
     out.normal = eig.eigenvectors().col(0).normalized().cast<float>();
   }
+  out.linear = l2 < kLinearRatio * l1;
   return out;
 }
 
@@ -106,6 +110,7 @@ SurfaceEstimate EstimateSurfaces(const std::vector<Eigen::Vector3f>& points,
   SurfaceEstimate result;
   result.footprint.assign(points.size(), hi_clamp);
   result.normal.assign(points.size(), Eigen::Vector3f::Zero());
+  result.linear.assign(points.size(), 0);
   if (points.empty()) return result;
   Eigen::Vector3f lo, hi;
   PointBounds(points, lo, hi);
@@ -118,13 +123,14 @@ SurfaceEstimate EstimateSurfaces(const std::vector<Eigen::Vector3f>& points,
     std::size_t begin, end;
     double spacing;
     Eigen::Vector3f normal;
+    bool linear;
   };
   std::vector<Voxel> voxels;
   for (std::size_t begin = 0; begin < keyed.size();) {
     std::size_t end = begin + 1;
     while (end < keyed.size() && keyed[end].first == keyed[begin].first) ++end;
     const VoxelSurface surface = VoxelEstimate(points, keyed, begin, end, voxel);
-    voxels.push_back({keyed[begin].first, begin, end, surface.spacing, surface.normal});
+    voxels.push_back({keyed[begin].first, begin, end, surface.spacing, surface.normal, surface.linear});
     begin = end;
   }
   // A voxel with few points usually holds the edge of a surface that continues next door: it
@@ -173,6 +179,7 @@ SurfaceEstimate EstimateSurfaces(const std::vector<Eigen::Vector3f>& points,
     for (std::size_t k = voxels[n].begin; k < voxels[n].end; ++k) {
       result.footprint[keyed[k].second] = value;
       result.normal[keyed[k].second] = voxels[n].normal;
+      result.linear[keyed[k].second] = voxels[n].linear ? 1 : 0;
     }
   }
   return result;
@@ -190,6 +197,7 @@ MapIndex BuildMapIndex(const PointCloud& map, const ProjectionOptions& options) 
   index.points.resize(points.size());
   index.footprint.resize(points.size());
   index.normal.resize(points.size());
+  index.linear.resize(points.size());
   index.map_index.resize(points.size());
   for (std::size_t begin = 0; begin < keyed.size();) {
     std::size_t end = begin + 1;
@@ -203,6 +211,7 @@ MapIndex BuildMapIndex(const PointCloud& map, const ProjectionOptions& options) 
       index.points[k] = points[i];
       index.footprint[k] = footprint[i];
       index.normal[k] = surface.normal[i];
+      index.linear[k] = surface.linear[i];
       index.map_index[k] = i;
       cell.lo = cell.lo.cwiseMin(points[i]);
       cell.hi = cell.hi.cwiseMax(points[i]);

@@ -427,6 +427,102 @@ TEST(LandmarkGrowth, ABranchFirstSeenARadiusBeyondAStepGrowsFromTheTrunksUnseenS
   EXPECT_EQ(GrownBranchPoints(far, true), 0u);
 }
 
+// Points of one object, labelled as instance `id` (the map's high 16 bits).
+void AddPoint(PointCloud& map, const Eigen::Vector3d& p, int id) {
+  map.points.push_back(p.cast<float>());
+  map.label.push_back(static_cast<std::uint32_t>(id) << 16);
+}
+
+// One side of a thin branch: a strip of points 2.5 cm apart along `along`, 4 mm wide, in one
+// plane.
+std::vector<Eigen::Vector3f> AddBranchStrip(PointCloud& map, const Eigen::Vector3d& from,
+                                            const Eigen::Vector3d& direction, int count, int id) {
+  const Eigen::Vector3d along = direction.normalized();
+  const Eigen::Vector3d across = along.cross(Eigen::Vector3d::UnitZ()).normalized();
+  std::vector<Eigen::Vector3f> strip;
+  for (int k = 0; k < count; ++k) {
+    const Eigen::Vector3d p = from + 0.025 * k * along + (k % 2 == 0 ? 0.002 : -0.002) * across;
+    AddPoint(map, p, id);
+    strip.push_back(p.cast<float>());
+  }
+  return strip;
+}
+
+// Index of each of `points` in the map index (they are map points: found exactly).
+std::vector<std::size_t> IndexOf(const MapIndex& index, const std::vector<Eigen::Vector3f>& points) {
+  std::map<std::tuple<float, float, float>, std::size_t> at;
+  for (std::size_t i = 0; i < index.size(); ++i) {
+    at.emplace(std::make_tuple(index.points[i].x(), index.points[i].y(), index.points[i].z()), i);
+  }
+  std::vector<std::size_t> out;
+  for (const auto& p : points) out.push_back(at.at(std::make_tuple(p.x(), p.y(), p.z())));
+  return out;
+}
+
+TEST(MapIndexSurfaces, AStripOfPointsIsFlatAndLinearAWallFlatOnly) {
+  // A strip a few mm wide (one side of a thin branch) is flat, as a wall is; only its points
+  // lie along a line.
+  PointCloud map;
+  const std::vector<Eigen::Vector3f> strip =
+      AddBranchStrip(map, {0.1, 0.1, 0.1}, {1.0, 0.2, 0.1}, 19, 1);
+  std::vector<Eigen::Vector3f> wall;
+  for (int i = 0; i < 40; ++i) {
+    for (int j = 0; j < 40; ++j) {
+      AddPoint(map, {3.0 + 0.05 * i, 0.05, 0.05 * j}, 0);
+      wall.push_back(map.points.back());
+    }
+  }
+  const MapIndex index = BuildMapIndex(map, ProjectionOptions{});
+  for (const std::size_t i : IndexOf(index, strip)) {
+    EXPECT_GT(index.normal[i].squaredNorm(), 0.0f);
+    EXPECT_EQ(index.linear[i], 1);
+  }
+  // A voxel that holds only a thin slice of the wall's edge is a line as well.
+  std::size_t flat = 0, linear = 0;
+  for (const std::size_t i : IndexOf(index, wall)) {
+    flat += index.normal[i].squaredNorm() > 0.0f ? 1 : 0;
+    linear += index.linear[i];
+  }
+  EXPECT_EQ(flat, wall.size());
+  EXPECT_LE(linear, wall.size() / 10);
+}
+
+TEST(LandmarkGrowth, ABranchSeenAsALineGrowsThoughItsVoxelsAreFlat) {
+  // Growth leaves flat voxels (walls, roofs) out, but not those whose points lie along a line:
+  // one side of a thin branch (simulated drive 3: a tree's detected masks missed such branches,
+  // box IoU 0.59; 0.80 with them).
+  PointCloud map;
+  for (int a = -8; a <= 8; ++a) {  // the trunk's front, as the street sees it
+    const double angle = M_PI + a * 0.1;
+    for (int k = 0; k <= 100; ++k) {
+      AddPoint(map, kTreeBase + Eigen::Vector3d(kTrunkRadius * std::cos(angle),
+                                                kTrunkRadius * std::sin(angle), 0.03 * k), kTree);
+    }
+  }
+  // From beside the trunk, 1.2 m out and up.
+  const std::vector<Eigen::Vector3f> branch = AddBranchStrip(
+      map, kTreeBase + Eigen::Vector3d(-0.1, 0.25, 2.0), {0.3, 1.0, 0.5}, 48, kTree);
+  LandmarkSet landmarks;
+  landmarks.landmarks = {TreeByItsTrunk(3.0, 1.5)};
+  const ProjectionOptions o = Cylinder(3.0);
+  const MapIndex index = BuildMapIndex(map, o);
+  const LandmarkScene scene = BuildLandmarkScene(landmarks, map, index, nullptr, o);
+  const auto& cloud = scene.clouds[0].points;
+
+  // Every branch point in a flat, linear voxel is grown, also those beyond 3 radii of the
+  // stem's surface, within which growth passes flat points anyway (the root, which shares the
+  // trunk front's flat voxels, is passed through, not taken).
+  std::size_t flat = 0;
+  const std::vector<std::size_t> at = IndexOf(index, branch);
+  for (std::size_t n = 0; n < branch.size(); ++n) {
+    if (index.normal[at[n]].squaredNorm() == 0.0f || !index.linear[at[n]]) continue;
+    ++flat;
+    EXPECT_NE(std::find(cloud.begin(), cloud.end(), branch[n]), cloud.end());
+  }
+  EXPECT_GE(flat, 40u);
+  for (int id : InstancesOf(map, cloud)) EXPECT_EQ(id, kTree);
+}
+
 TEST(LandmarkGrowth, IsDeterministic) {
   const Street s = MakeStreet();
   const LandmarkScene a = Build(s, Cylinder(3.0)), b = Build(s, Cylinder(3.0));

@@ -29,6 +29,9 @@ struct MapIndex {
   std::vector<Eigen::Vector3f> points;      ///< map points (local coordinates), cell by cell
   std::vector<float> footprint;             ///< per point [m]
   std::vector<Eigen::Vector3f> normal;      ///< per point, unit; zero where not planar
+  /// per point, 1 where its voxel's points lie along a line (a branch, a wire): flat as well
+  /// when seen from one side, but not a surface
+  std::vector<std::uint8_t> linear;
   std::vector<std::uint32_t> map_index;     ///< index of each point in the input cloud
   std::vector<MapCell> cells;
   double cell_size = 4.0;                   ///< [m]
@@ -46,6 +49,7 @@ MapIndex BuildMapIndex(const PointCloud& map, const ProjectionOptions& options =
 struct SurfaceEstimate {
   std::vector<float> footprint;         ///< [m], clamped to [footprint_min_m, footprint_max_m]
   std::vector<Eigen::Vector3f> normal;  ///< unit normal, or zero (not planar, or too few points)
+  std::vector<std::uint8_t> linear;     ///< 1 where the voxel's points lie along a line
 };
 
 /// Footprints (options.footprint_m when set, else the density estimate) and normals of any

@@ -162,7 +162,8 @@ struct ProjectionOptions {
   /// such steps from the landmark's own points, at least grow_min_height_m above its base or
   /// above the level ground around it, where that is lower (a far tree's cluster may start at
   /// its low branches; ground, kerbs, hedges, parked cars and weeds at its foot stay out), not
-  /// on a planar surface (walls, roofs), in no other landmark's voxels. grow_reach_m = 0: no
+  /// on a planar surface (walls, roofs; points along a line, one side of a thin branch, do not
+  /// count as one), in no other landmark's voxels. grow_reach_m = 0: no
   /// growth [m].
   double grow_reach_m = 3.0;
   /// Growth: largest gap between connected map points [m].
