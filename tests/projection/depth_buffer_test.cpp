@@ -1,5 +1,6 @@
 // The culled, parallel depth buffer against a brute-force rendering of every point, the splat
-// size rule, and the distortion guard of CameraView.
+// size rule, the map index's surface estimates (footprint, flat and linear voxels), and the
+// distortion guard of CameraView.
 #include "landmarker/projection/camera_view.h"
 #include "landmarker/projection/depth_buffer.h"
 #include "mini_world.h"
@@ -240,6 +241,34 @@ TEST(DepthBuffer, FootprintFollowsDensity) {
   EXPECT_NEAR(std::abs(s.normal.front().z()), 1.0, 1e-3);  // a horizontal plane
   o.footprint_m = 0.3;
   EXPECT_FLOAT_EQ(EstimateSurfaces(c.points, o).footprint.front(), 0.3f);
+}
+
+TEST(DepthBuffer, AStripOfPointsIsFlatAndLinearAPlaneFlatOnly) {
+  // One side of a thin branch: points 2.5 cm apart in a strip 4 mm wide, flat as a plane is.
+  // Only the strip's points lie along a line (growth passes such voxels: landmark_growth.h).
+  PointCloud c;
+  const Eigen::Vector3f along = Eigen::Vector3f(1.0f, 0.2f, 0.1f).normalized();
+  const Eigen::Vector3f across = along.cross(Eigen::Vector3f::UnitZ()).normalized();
+  for (int k = 0; k < 19; ++k) {
+    c.points.push_back(Eigen::Vector3f(0.1f, 0.1f, 0.1f) + 0.025f * k * along +
+                       (k % 2 == 0 ? 0.002f : -0.002f) * across);
+  }
+  const std::size_t strip = c.points.size();
+  for (int i = 0; i < 40; ++i) {
+    for (int j = 0; j < 40; ++j) c.points.emplace_back(3.0f + 0.05f * i, 0.05f, 0.05f * j);
+  }
+  const SurfaceEstimate s = EstimateSurfaces(c.points, ProjectionOptions{});
+  std::size_t plane_linear = 0;
+  for (std::size_t i = 0; i < c.points.size(); ++i) {
+    EXPECT_GT(s.normal[i].squaredNorm(), 0.0f) << i;
+    if (i < strip) {
+      EXPECT_EQ(s.linear[i], 1) << i;
+    } else {
+      plane_linear += s.linear[i];
+    }
+  }
+  // A voxel that holds only a thin slice of the plane's edge is a line as well.
+  EXPECT_LE(plane_linear, (c.points.size() - strip) / 10);
 }
 
 TEST(CameraView, DistortionIsNotAppliedFarOutsideTheFieldOfView) {

@@ -459,34 +459,6 @@ std::vector<std::size_t> IndexOf(const MapIndex& index, const std::vector<Eigen:
   return out;
 }
 
-TEST(MapIndexSurfaces, AStripOfPointsIsFlatAndLinearAWallFlatOnly) {
-  // A strip a few mm wide (one side of a thin branch) is flat, as a wall is; only its points
-  // lie along a line.
-  PointCloud map;
-  const std::vector<Eigen::Vector3f> strip =
-      AddBranchStrip(map, {0.1, 0.1, 0.1}, {1.0, 0.2, 0.1}, 19, 1);
-  std::vector<Eigen::Vector3f> wall;
-  for (int i = 0; i < 40; ++i) {
-    for (int j = 0; j < 40; ++j) {
-      AddPoint(map, {3.0 + 0.05 * i, 0.05, 0.05 * j}, 0);
-      wall.push_back(map.points.back());
-    }
-  }
-  const MapIndex index = BuildMapIndex(map, ProjectionOptions{});
-  for (const std::size_t i : IndexOf(index, strip)) {
-    EXPECT_GT(index.normal[i].squaredNorm(), 0.0f);
-    EXPECT_EQ(index.linear[i], 1);
-  }
-  // A voxel that holds only a thin slice of the wall's edge is a line as well.
-  std::size_t flat = 0, linear = 0;
-  for (const std::size_t i : IndexOf(index, wall)) {
-    flat += index.normal[i].squaredNorm() > 0.0f ? 1 : 0;
-    linear += index.linear[i];
-  }
-  EXPECT_EQ(flat, wall.size());
-  EXPECT_LE(linear, wall.size() / 10);
-}
-
 TEST(LandmarkGrowth, ABranchSeenAsALineGrowsThoughItsVoxelsAreFlat) {
   // Growth leaves flat voxels (walls, roofs) out, but not those whose points lie along a line:
   // one side of a thin branch (simulated drive 3: a tree's detected masks missed such branches,
