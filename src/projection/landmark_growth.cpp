@@ -102,9 +102,7 @@ std::vector<std::uint32_t> HiddenRootPoints(
       const Eigen::Vector3f& p = index.points[i];
       for (const StemSection& s : stem) {
         if (!(p.z() >= s.bottom.z() && p.z() <= s.top.z())) continue;
-        const float t = (p.z() - s.bottom.z()) / std::max(s.top.z() - s.bottom.z(), 1e-6f);
-        const Eigen::Vector2f axis =
-            s.bottom.head<2>() + t * (s.top.head<2>() - s.bottom.head<2>());
+        const Eigen::Vector2f axis = StemAxisAt(s, p.z());
         const Eigen::Vector2f off = p.head<2>() - axis;
         const float distance = off.norm();
         if (distance > 2.0f * s.radius + step || distance <= 0.0f) break;

@@ -14,9 +14,10 @@
 // trunk's width from every map point of the trunk, beyond voxels that its root and the trunk's
 // edge make planar; and where the scan positions show a side of the stem that no scan saw, the
 // map points off that side up to a radius plus a step from the stem's surface are taken too (the
-// trunk hides the branch near its root from everywhere). A landmark's step is step_m, or step_per_range times its distance from the
-// nearest scan position where that is longer: the drive's LiDAR saw a far landmark with scan
-// lines that far apart, and a branch that crosses them has its points further apart still.
+// trunk hides the branch near its root from everywhere). A landmark's step is step_m, or
+// step_per_range times its distance from the nearest scan position where that is longer: the
+// drive's LiDAR saw a far landmark with scan lines that far apart, and a branch that crosses
+// them has its points further apart still.
 #include "landmarker/projection/landmark_points.h"
 
 #include <vector>

@@ -190,12 +190,14 @@ std::vector<StemSection> FitStemModel(const std::vector<Eigen::Vector3f>& points
   return sections;
 }
 
+Eigen::Vector2f StemAxisAt(const StemSection& s, float z) {
+  const float t = (z - s.bottom.z()) / (s.top.z() - s.bottom.z());
+  return s.bottom.head<2>() + t * (s.top.head<2>() - s.bottom.head<2>());
+}
+
 std::optional<float> StemAxisDistance(const StemSection& s, const Eigen::Vector3f& p) {
   if (!(p.z() >= s.bottom.z() && p.z() <= s.top.z())) return std::nullopt;
-  // The axis at the point's height (sections have a vertical extent: FitStemModel).
-  const float t = (p.z() - s.bottom.z()) / (s.top.z() - s.bottom.z());
-  const Eigen::Vector2f axis = s.bottom.head<2>() + t * (s.top.head<2>() - s.bottom.head<2>());
-  return (p.head<2>() - axis).norm();
+  return (p.head<2>() - StemAxisAt(s, p.z())).norm();
 }
 
 std::vector<int> StemSectionOf(const std::vector<StemSection>& stem,

@@ -65,6 +65,10 @@ struct StemBand {
 };
 StemBand StemBandOf(const std::vector<Eigen::Vector3f>& points);
 
+/// Horizontal position of the section's axis at height z (within its height: sections have a
+/// vertical extent, FitStemModel).
+Eigen::Vector2f StemAxisAt(const StemSection& section, float z);
+
 /// Horizontal distance of p from the section's axis at p's height; none outside its height.
 std::optional<float> StemAxisDistance(const StemSection& section, const Eigen::Vector3f& p);
 
