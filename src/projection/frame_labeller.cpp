@@ -56,6 +56,9 @@ struct Roi {
 
 // A mask pixel the depth buffer cut (something nearer is there), until the overlaps decide.
 constexpr std::uint8_t kCutPixel = 2;
+// What a landmark shows at a pixel of its ROI: one of its points' centres, its stem's silhouette.
+constexpr std::uint8_t kCentreShown = 1;
+constexpr std::uint8_t kStemShown = 2;
 // Added to a claim's depth where the landmark's surface is not what the map shows [m].
 constexpr float kNotSeenHere = 1e4f;
 
@@ -72,17 +75,22 @@ struct LandmarkFrame {
   bool kept = false;                   // passed the visibility rules
   Roi roi;
   std::vector<float> own;              // own nearest depth per ROI pixel (kNoDepth: none)
+  std::vector<std::uint8_t> shown;     // per ROI pixel: kCentreShown | kStemShown, or 0
   std::vector<float> depth;            // own depth spread over the kernel, for cuts and overlaps
   BinaryMask mask;                     // roi.w x roi.h
   std::vector<std::uint32_t> cut;      // ROI indices of the mask's kCutPixel pixels
 };
 
-// The landmark's own depth over the ROI: the nearest of its splats per pixel.
+// The landmark's own depth over the ROI: the nearest of its splats per pixel; and the pixels
+// its points' centres fall in.
 void RenderOwnDepth(LandmarkFrame& lf) {
   const Roi& roi = lf.roi;
   lf.own.assign(static_cast<std::size_t>(roi.w) * roi.h, kNoDepth);
+  lf.shown.assign(lf.own.size(), 0);
   for (std::size_t i = 0; i < lf.points.size(); ++i) {
     const ProjectedPoint& p = lf.points[i];
+    const int px = PixelOf(p.u), py = PixelOf(p.v);
+    if (roi.Contains(px, py)) lf.shown[roi.Index(px, py)] = kCentreShown;
     int x0, x1, y0, y1;
     SplatSpan(p.u, lf.splats[i].half_u, x0, x1);
     SplatSpan(p.v, lf.splats[i].half_v, y0, y1);
@@ -343,6 +351,7 @@ void ProcessLandmark(LandmarkFrame& lf, const LandmarkCloud& cloud, const Camera
       const std::size_t row = static_cast<std::size_t>(span.y) * lf.roi.w;
       for (int x = span.x0; x <= span.x1; ++x) {
         lf.mask.pixels[row + x] = 1;
+        lf.shown[row + x] |= kStemShown;
         float& own = lf.own[row + x];
         if (own == kNoDepth) own = s.depth;
       }
@@ -420,6 +429,10 @@ Claims ClaimPixels(const std::vector<LandmarkFrame>& frames, const DepthBuffer& 
   // and the nearer surface is only another landmark's splat: splats reach past the outline
   // that the landmark's mask draws, and beside a thin pole the one behind is what is seen
   // (simulated drive 1: the tree 2 m behind a 6 cm sign post lost a strip beside the post).
+  // It also goes back where a nearer mask holds it only by its splats and hull (none of that
+  // landmark's points falls in the pixel, nor its stem) while one of this landmark's points
+  // does: seen through the gaps of a sparse crown (drive 1: a tree 4 m behind another's
+  // branches lost 1400 true pixels to it).
   // Such back claims are stored in claimant as -2 - n, beside the masks' claims n >= 0.
   for (std::size_t n = 0; n < frames.size(); ++n) {
     const LandmarkFrame& lf = frames[n];
@@ -428,7 +441,11 @@ Claims ClaimPixels(const std::vector<LandmarkFrame>& frames, const DepthBuffer& 
       const int u = lf.roi.x0 + static_cast<int>(r % lf.roi.w);
       const int v = lf.roi.y0 + static_cast<int>(r / lf.roi.w);
       const std::size_t j = c.all.Index(u, v);
-      if (c.claimant[j] >= 0) continue;
+      const int holder = c.claimant[j];
+      if (holder >= 0) {
+        const LandmarkFrame& h = frames[static_cast<std::size_t>(holder)];
+        if (!(lf.shown[r] & kCentreShown) || h.shown[h.roi.Index(u, v)]) continue;
+      }
       float other = kNoDepth;  // the nearest other landmark's own depth here
       for (std::size_t m = 0; m < frames.size(); ++m) {
         const LandmarkFrame& b = frames[m];
@@ -436,7 +453,7 @@ Claims ClaimPixels(const std::vector<LandmarkFrame>& frames, const DepthBuffer& 
         other = std::min(other, b.own[b.roi.Index(u, v)]);
       }
       if (other == kNoDepth || depth.at(u, v) < other - DepthTolerance(other, o)) continue;
-      if (lf.depth[r] < c.claim[j]) {
+      if (holder >= 0 || lf.depth[r] < c.claim[j]) {
         c.claim[j] = lf.depth[r];
         c.claimant[j] = -2 - static_cast<int>(n);
       }

@@ -448,6 +448,47 @@ TEST(LabelFrame, WhereANearerMaskOnlyFillsAGapTheLandmarkSeenThroughItKeepsThePi
   EXPECT_GE(IouWithTruth(l, kGantry), 0.85);
 }
 
+TEST(LabelFrame, BesideANearerLandmarksThinBranchTheOneSeenThroughKeepsThePixelsItsPointsFallIn) {
+  // A thin tilted branch (4 cm thick) 18 m in front of a thick far trunk. The branch's
+  // splats, wide here, reach a few pixels past it, over pixels where the camera sees the
+  // trunk. Where none of the branch's points falls in such a pixel and one of the trunk's
+  // does, the trunk keeps it, though the branch's mask holds it.
+  constexpr int kBranch = 5, kFarTrunk = 6;
+  World w = MakeWorld();
+  const Eigen::Vector3d trunk(38.0, 8.0, 0.0), at(20.0, 4.0, 0.0);
+  w.world.AddCylinder(trunk, 0.35, 6.0, kFarTrunk);
+  w.world.AddCapsule(at + Eigen::Vector3d(0, -0.8, 2.0), at + Eigen::Vector3d(0, 0.8, 3.2), 0.02,
+                     kBranch);
+  w.map = PointCloud();
+  // Ten scans along the road (only the sector of the two), as in an accumulated map.
+  for (int k = 0; k < 10; ++k) {
+    w.world.Scan({0.8 * k, 0.3, 1.73}, 0, 25, 0.08, -12, 16, 0.25, 60.0, w.map);
+  }
+  w.landmarks.landmarks.push_back(MakeLandmark(kFarTrunk, "tree", trunk, 6.0, 0.7));
+  w.landmarks.landmarks.push_back(
+      MakeLandmark(kBranch, "tree", at + Eigen::Vector3d(0, 0, 2.0), 1.2, 1.6));
+  ProjectionOptions o = Method("hull");
+  o.splat_scale = 3.0;  // splats well beyond the branch's outline
+  const Labelled l = Label(w, o);
+  const int W = l.camera.width, H = l.camera.height;
+  const BinaryMask trunk_truth = test::InstanceOf(l.truth, W, H, kFarTrunk);
+  ASSERT_GT(trunk_truth.Area(), 1000);
+  const InstanceMask* far = Find(l.labels, kFarTrunk);
+  const InstanceMask* branch = Find(l.labels, kBranch);
+  ASSERT_NE(far, nullptr);
+  ASSERT_NE(branch, nullptr);
+  const BinaryMask branch_mask = branch->FullMask(W, H);
+  std::int64_t taken = 0;  // true trunk pixels in the branch's mask
+  for (std::size_t i = 0; i < trunk_truth.pixels.size(); ++i) {
+    taken += trunk_truth.pixels[i] && branch_mask.pixels[i];
+  }
+  // Measured: 17 of the trunk's 1673 true pixels in the branch's mask without the rule (the
+  // branch's IoU 0.535), 8 with it (0.555).
+  EXPECT_LT(taken, 12);
+  EXPECT_GE(IouWithTruth(l, kFarTrunk), 0.9);
+  EXPECT_GE(IouWithTruth(l, kBranch), 0.55);
+}
+
 // A bare tree far down the street whose low branches leave its trunk on one side, scanned from
 // ten places along the road (scan lines interleave as in an accumulated map). Points on two
 // branches in one pixel column are a branch spacing apart (about 9 px), three times the lines'.
