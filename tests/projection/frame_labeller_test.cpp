@@ -101,6 +101,21 @@ double IouWithTruth(const Labelled& l, int id) {
                        test::InstanceOf(l.truth, l.camera.width, l.camera.height, id));
 }
 
+// True pixels of landmark `behind` that the instance of landmark `front` holds; all of them
+// (and a failure) when either has no instance.
+std::int64_t TruePixelsTakenBy(const Labelled& l, int behind, int front) {
+  const BinaryMask truth = test::InstanceOf(l.truth, l.camera.width, l.camera.height, behind);
+  const InstanceMask* b = Find(l.labels, behind);
+  const InstanceMask* f = Find(l.labels, front);
+  EXPECT_NE(b, nullptr) << "landmark " << behind;
+  EXPECT_NE(f, nullptr) << "landmark " << front;
+  if (!b || !f) return truth.Area();
+  const BinaryMask mask = f->FullMask(l.camera.width, l.camera.height);
+  std::int64_t n = 0;
+  for (std::size_t i = 0; i < truth.pixels.size(); ++i) n += truth.pixels[i] && mask.pixels[i];
+  return n;
+}
+
 double BoxIouWithTruth(const Labelled& l, int id) {
   const InstanceMask* inst = Find(l.labels, id);
   if (!inst) return 0.0;
@@ -429,18 +444,8 @@ TEST(LabelFrame, WhereANearerMaskOnlyFillsAGapTheLandmarkSeenThroughItKeepsThePi
   ScanStreet(w);
   w.landmarks.landmarks.push_back(MakeLandmark(kGantry, "pole", at, 3.05, 0.44));
   const Labelled l = Label(w, Method("hull"));
-  const int W = l.camera.width, H = l.camera.height;
-  const BinaryMask far_truth = test::InstanceOf(l.truth, W, H, kFarPole);
-  ASSERT_GT(far_truth.Area(), 200);
-  const InstanceMask* far = Find(l.labels, kFarPole);
-  const InstanceMask* gantry = Find(l.labels, kGantry);
-  ASSERT_NE(far, nullptr);
-  ASSERT_NE(gantry, nullptr);
-  const BinaryMask gantry_mask = gantry->FullMask(W, H);
-  std::int64_t taken = 0;  // true far-pole pixels in the gantry's mask
-  for (std::size_t i = 0; i < far_truth.pixels.size(); ++i) {
-    taken += far_truth.pixels[i] && gantry_mask.pixels[i];
-  }
+  ASSERT_GT(test::InstanceOf(l.truth, l.camera.width, l.camera.height, kFarPole).Area(), 200);
+  const std::int64_t taken = TruePixelsTakenBy(l, kFarPole, kGantry);
   // Measured: 33 of the far pole's 896 true pixels in the gantry's mask when the nearer mask
   // took every pixel it covered, 7 now (IoU 0.949 -> 0.970).
   EXPECT_LT(taken, 16);
@@ -470,18 +475,8 @@ TEST(LabelFrame, BesideANearerLandmarksThinBranchTheOneSeenThroughKeepsThePixels
   ProjectionOptions o = Method("hull");
   o.splat_scale = 3.0;  // splats well beyond the branch's outline
   const Labelled l = Label(w, o);
-  const int W = l.camera.width, H = l.camera.height;
-  const BinaryMask trunk_truth = test::InstanceOf(l.truth, W, H, kFarTrunk);
-  ASSERT_GT(trunk_truth.Area(), 1000);
-  const InstanceMask* far = Find(l.labels, kFarTrunk);
-  const InstanceMask* branch = Find(l.labels, kBranch);
-  ASSERT_NE(far, nullptr);
-  ASSERT_NE(branch, nullptr);
-  const BinaryMask branch_mask = branch->FullMask(W, H);
-  std::int64_t taken = 0;  // true trunk pixels in the branch's mask
-  for (std::size_t i = 0; i < trunk_truth.pixels.size(); ++i) {
-    taken += trunk_truth.pixels[i] && branch_mask.pixels[i];
-  }
+  ASSERT_GT(test::InstanceOf(l.truth, l.camera.width, l.camera.height, kFarTrunk).Area(), 1000);
+  const std::int64_t taken = TruePixelsTakenBy(l, kFarTrunk, kBranch);
   // Measured: 17 of the trunk's 1673 true pixels in the branch's mask without the rule (the
   // branch's IoU 0.535), 8 with it (0.555).
   EXPECT_LT(taken, 12);
