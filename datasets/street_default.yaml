@@ -95,6 +95,8 @@ trees:
   row_fraction: 0.4
   # 2-5 thin branches below each tree's crown
   low_branches: true
+  # share of trees held by stakes (leaning tripod or upright posts with boards)
+  staked_fraction: 0.0
 
 # the ego car's drive along the right lane
 drive:

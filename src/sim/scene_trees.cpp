@@ -1,5 +1,5 @@
 // Trees: a trunk cylinder reaching into an irregular crown made of jittered ellipsoids, with a
-// few thin branches below the crown. Some are planted in rows whose crowns touch; the rest
+// few thin branches below the crown and, when asked for, stakes. Some are planted in rows whose crowns touch; the rest
 // stand alone in tree pits or front yards.
 #include "scene_builder.h"
 
@@ -58,6 +58,67 @@ void AddLowBranches(SceneBuilder& b, SimLandmark& tree, const TreeShape& t,
   }
 }
 
+// Young street trees are often staked for their first years, and in a single scan the stakes
+// are most of what makes their lower 2 m wider and less line-like than a bare trunk:
+// either a tripod of 3-4 poles leaning from the ground onto the trunk, or 2-4 upright posts
+// around it joined by cross boards near their tops. Part of the tree (like a real tree's
+// guard, it moves with it); drawn from a stream of their own and not reserving ground, so they
+// never move the layout (a pole placed beside the tree may, rarely, stand among them).
+void AddStakes(SceneBuilder& b, SimLandmark& tree, const TreeShape& t,
+                 const Eigen::Vector3d& foot) {
+  RandomStream r = b.Stream(0x7d000000ull + b.scene.landmarks.size());
+  if (!r.Chance(b.scene.options.trees.staked_fraction)) return;
+  const Eigen::Vector3f wood(0.36f, 0.27f, 0.17f);
+  const double trunk_radius = 0.5 * t.trunk_diameter;
+  const double stake_radius = r.Uniform(0.025, 0.045);
+  const int count = r.Int(0, 1) == 0 ? 3 : (r.Chance(0.5) ? 4 : 2);
+  const double az0 = r.Uniform(0.0, 2.0 * M_PI);
+  auto around = [&](int i, double reach, double z) {
+    const double az = az0 + 2.0 * M_PI * i / count + r.Uniform(-0.15, 0.15);
+    return Eigen::Vector3d(foot.x() + reach * std::cos(az), foot.y() + reach * std::sin(az),
+                           foot.z() + z);
+  };
+  if (count >= 3 && r.Chance(0.5)) {  // tripod: the poles lean onto the trunk
+    const double reach = r.Uniform(0.6, 1.1);
+    const double top = std::min(r.Uniform(1.2, 1.9), std::max(0.8, t.crown_base));
+    for (int i = 0; i < count; ++i) {
+      const Eigen::Vector3d low = around(i, reach, -0.2);
+      Eigen::Vector3d dir = foot - low;
+      dir.z() = 0.0;
+      const Eigen::Vector3d high =
+          low + dir.normalized() * (dir.norm() - trunk_radius - stake_radius) +
+          Eigen::Vector3d(0, 0, top + 0.2);
+      b.AddPart(tree, MakeCylinder(low, high, stake_radius, 0), "stake", wood, 0.34f,
+                semantic::kTrunk, Pattern::kBark);
+    }
+    return;
+  }
+  // Upright posts with cross boards between neighbours.
+  const double reach = trunk_radius + r.Uniform(0.25, 0.5);
+  const double top = r.Uniform(1.4, 2.2);
+  std::vector<Eigen::Vector3d> posts;
+  for (int i = 0; i < count; ++i) {
+    const Eigen::Vector3d low = around(i, reach, -0.3);
+    posts.push_back(low);
+    b.AddPart(tree, MakeCylinder(low, low + Eigen::Vector3d(0, 0, top + 0.3), stake_radius, 0),
+              "stake", wood, 0.34f, semantic::kTrunk, Pattern::kBark);
+  }
+  const double board_z = top - r.Uniform(0.1, 0.3);
+  for (int i = 0; i < count && count > 1; ++i) {
+    if (count == 2 && i == 1) break;  // two posts share one board
+    const Eigen::Vector3d a = posts[i], c = posts[(i + 1) % count];
+    const Eigen::Vector3d mid = 0.5 * (a + c) + Eigen::Vector3d(0, 0, 0.3 + board_z);
+    const Eigen::Vector3d along = (c - a).normalized();
+    Eigen::Matrix3d frame;
+    frame.col(0) = along;
+    frame.col(2) = Eigen::Vector3d::UnitZ();
+    frame.col(1) = frame.col(2).cross(along);
+    b.AddPart(tree,
+              MakeBox(mid, frame, Eigen::Vector3d(0.5 * (c - a).norm() + stake_radius, 0.012, 0.05), 0),
+              "stake", wood, 0.34f, semantic::kTrunk, Pattern::kBark);
+  }
+}
+
 void BuildTree(SceneBuilder& b, RandomStream& r, const TreeShape& t, double s, double d, int side) {
   const Eigen::Vector2d xy = b.Xy(s, d);
   const double gz = b.GroundZ(xy);
@@ -96,6 +157,7 @@ void BuildTree(SceneBuilder& b, RandomStream& r, const TreeShape& t, double s, d
   if (b.scene.options.trees.low_branches) {
     AddLowBranches(b, tree, t, Eigen::Vector3d(xy.x(), xy.y(), gz));
   }
+  AddStakes(b, tree, t, Eigen::Vector3d(xy.x(), xy.y(), gz));
   b.Occupy(xy, 0.5 * t.trunk_diameter);
   b.tree_spots.push_back({xy, 0.5 * t.trunk_diameter, h, t.crown_base, s, side});
 }

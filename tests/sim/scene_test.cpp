@@ -198,6 +198,70 @@ TEST(SimScene, TreesHaveThinRisingBranchesBelowTheCrownTop) {
   }
 }
 
+TEST(SimScene, StakedTreesStandInALeaningTripodOrAmongUprightPostsWithBoards) {
+  SceneOptions options;
+  options.trees.staked_fraction = 1.0;
+  const SimScene scene = GenerateScene(options, 1);
+  int trees = 0, tripods = 0, uprights = 0;
+  for (const SimLandmark& l : scene.landmarks) {
+    if (l.class_name != "tree") continue;
+    ++trees;
+    const double trunk_radius = 0.5 * l.diameter;
+    int leaning = 0, upright = 0, boards = 0;
+    for (const LandmarkPart& part : l.parts) {
+      if (part.role != "stake") continue;
+      const Shape& s = scene.shapes[static_cast<std::size_t>(part.shape)];
+      EXPECT_EQ(scene.SurfaceOf(part.shape).landmark, l.id);
+      if (s.type == ShapeType::kBox) {
+        ++boards;
+        EXPECT_GT(s.p0.z(), l.base.z() + 1.0);
+        EXPECT_LT(s.p0.z(), l.base.z() + 2.2);
+        continue;
+      }
+      ASSERT_EQ(s.type, ShapeType::kCylinder);
+      const double foot = (s.p0.head<2>() - l.base.head<2>()).norm();
+      const double head = (s.p1.head<2>() - l.base.head<2>()).norm();
+      EXPECT_LT(s.p0.z(), l.base.z());  // set into the ground
+      EXPECT_GT(s.p1.z(), l.base.z() + 1.1);
+      EXPECT_LT(s.p1.z(), l.base.z() + 2.3);
+      EXPECT_LT(s.extent.x(), trunk_radius);  // thinner than the trunk
+      if (head < foot - 0.1) {
+        ++leaning;  // a tripod leg: from 0.6-1.1 m out onto the trunk's surface
+        EXPECT_GE(foot, 0.55);
+        EXPECT_LE(foot, 1.15);
+        EXPECT_NEAR(head, trunk_radius + s.extent.x(), 0.01);
+      } else {
+        ++upright;  // a post 0.25-0.5 m off the trunk's surface
+        EXPECT_NEAR(head, foot, 1e-9);
+        EXPECT_GE(foot, trunk_radius + 0.25 - 1e-9);
+        EXPECT_LE(foot, trunk_radius + 0.5 + 1e-9);
+      }
+    }
+    EXPECT_TRUE(leaning == 0 || upright == 0) << "tree " << l.id << ": one kind of stake";
+    if (leaning > 0) {
+      ++tripods;
+      EXPECT_GE(leaning, 3) << "tree " << l.id;
+      EXPECT_LE(leaning, 4) << "tree " << l.id;
+      EXPECT_EQ(boards, 0) << "tree " << l.id;
+    } else {
+      ++uprights;
+      EXPECT_GE(upright, 2) << "tree " << l.id;
+      EXPECT_LE(upright, 4) << "tree " << l.id;
+      EXPECT_EQ(boards, upright == 2 ? 1 : upright) << "tree " << l.id;  // joins neighbours
+    }
+  }
+  EXPECT_GT(trees, 10);
+  EXPECT_GT(tripods, 2);
+  EXPECT_GT(uprights, 2);
+  // The default street has none, and stakes never move the layout.
+  const SimScene bare = GenerateScene(SceneOptions{}, 1);
+  ASSERT_EQ(bare.landmarks.size(), scene.landmarks.size());
+  for (std::size_t i = 0; i < scene.landmarks.size(); ++i) {
+    EXPECT_EQ(bare.landmarks[i].base, scene.landmarks[i].base);
+    for (const LandmarkPart& part : bare.landmarks[i].parts) EXPECT_NE(part.role, "stake");
+  }
+}
+
 // Leafy shapes of no landmark centred at the landmark's foot (on its base height, within reach
 // of its axis).
 int WeedsAtFoot(const SimScene& scene, const SimLandmark& l) {

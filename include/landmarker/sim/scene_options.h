@@ -126,6 +126,9 @@ struct TreeOptions {
   double max_trunk_diameter = 0.6;  ///< [m]
   double row_fraction = 0.4;        ///< share planted in rows with touching crowns
   bool low_branches = true;         ///< 2-5 thin branches below each crown
+  /// Share of trees held by stakes (a tripod of leaning poles or upright posts with cross
+  /// boards), as young street trees are; 0 in the default street, raised for training drives.
+  double staked_fraction = 0.0;
 
   void Visit(FieldVisitor& v) {
     v.Field("count", count, "trees (trunk + irregular crown)", Bounds{0, 1000});
@@ -136,6 +139,8 @@ struct TreeOptions {
     v.Field("row_fraction", row_fraction,
             "share of trees planted in rows whose crowns touch each other", kUnit);
     v.Field("low_branches", low_branches, "2-5 thin branches below each tree's crown");
+    v.Field("staked_fraction", staked_fraction,
+            "share of trees held by stakes (leaning tripod or upright posts with boards)", kUnit);
   }
   std::vector<std::string> Check() const;
 };
