@@ -133,6 +133,19 @@ TEST_F(SyntheticForest, SaveLoadRoundTripKeepsEverything) {
     }
   }
   EXPECT_LT(std::filesystem::file_size(dir / "model.yml.gz"), std::filesystem::file_size(dir / "model.yml"));
+  // Compressed at zlib's level 9: the gzip header's XFL byte says "maximum compression" (2;
+  // OpenCV's default level 3 writes 0), and no file other than the two models is left.
+  const std::string gz = ReadFileToString(dir / "model.yml.gz");
+  ASSERT_GT(gz.size(), 10u);
+  EXPECT_EQ(static_cast<unsigned char>(gz[0]), 0x1f);
+  EXPECT_EQ(static_cast<unsigned char>(gz[1]), 0x8b);
+  EXPECT_EQ(static_cast<int>(gz[8]), 2);
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    ++files;
+    EXPECT_THAT(entry.path().filename().string(), ::testing::AnyOf("model.yml", "model.yml.gz"));
+  }
+  EXPECT_EQ(files, 2);
 }
 
 TEST_F(SyntheticForest, ScoresAreVoteFractions) {
