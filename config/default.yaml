@@ -90,7 +90,7 @@ forest:
   # maximum tree depth [levels]; OpenCV's default 5 underfits ~670 features
   max_depth: 20
   # nodes with fewer training samples are not split [count]; raise it to shrink the model and smooth scores
-  min_sample_count: 2
+  min_sample_count: 4
   # features tried per split [count]; 0 = sqrt(count)
   active_vars: 160
   # weight samples by 1/class frequency so rare classes are not outvoted

@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # Reproduces the shipped classifier config/models/default.yml.gz and its report
-# config/models/default_report.txt from: twelve simulated drives (seeds 2-9 and 12-15, 100
-# frames, HDL-64E density; every 4th scan and the accumulated map of each drive, since detect
-# runs on maps), the DALES objects and the SemanticKITTI seq 07 scans of the real data folder
-# (each used only when present). Deterministic: the same inputs give the same model.
+# config/models/default_report.txt from: twelve simulated drives of the default street (seeds
+# 2-9 and 12-15, 100 frames, HDL-64E density; every 4th scan and the accumulated map of each
+# drive, since detect runs on maps), six drives of the varied street datasets/street_varied.yaml
+# (seeds 16-21: staked young trees and thick old trunks, as real streets have), the DALES
+# objects and the SemanticKITTI seq 07 scans of the real data folder (each used only when
+# present). Deterministic: the same inputs give the same model.
 # usage: tools/train_default_model.sh [BUILD_DIR] [--output M.yml.gz] [--samples KIND:PATH]...
 #   (real data: $LANDMARKER_DATA or ../shared/data)
 # --output writes the model (and M_report.txt beside it) elsewhere instead of replacing the
@@ -49,6 +51,19 @@ for seed in 2 3 4 5 6 7 8 9 12 13 14 15; do
   drive="$SIM_DIR/sim$seed"
   if [[ ! -d "$drive" ]]; then
     "$LM" simulate --output "$drive" --seed "$seed" --frames 100 --quiet --progress none \
+      --set sim.cameras.enabled=false --set sim.lidar.azimuth_steps=2083
+  fi
+  if [[ ! -f "$drive/map.pcd" ]]; then
+    "$LM" build-map --input "$(ls -d "$drive"/*/*_sync | head -1)" --output "$drive/map.pcd" \
+      --quiet --progress none > /dev/null
+  fi
+  samples+=(--samples "sim:$drive@4" --samples "map:$drive/map.pcd")
+done
+for seed in 16 17 18 19 20 21; do
+  drive="$SIM_DIR/varied$seed"
+  if [[ ! -d "$drive" ]]; then
+    "$LM" simulate --output "$drive" --seed "$seed" --frames 100 --quiet --progress none \
+      --scene datasets/street_varied.yaml \
       --set sim.cameras.enabled=false --set sim.lidar.azimuth_steps=2083
   fi
   if [[ ! -f "$drive/map.pcd" ]]; then

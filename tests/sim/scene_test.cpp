@@ -59,6 +59,17 @@ TEST(SceneOptions, PartialFileKeepsOtherDefaults) {
   EXPECT_EQ(o.poles.lamp_posts, SceneOptions{}.poles.lamp_posts);
 }
 
+// The training script's varied street is the default street with more varied trees, nothing else.
+TEST(SceneOptions, VariedTrainingStreetChangesOnlyTheTrees) {
+  const std::filesystem::path file = test::SourceDir() / "datasets" / "street_varied.yaml";
+  const SceneOptions varied = ParseSceneOptions(ReadFileToString(file), file.string());
+  EXPECT_GT(varied.trees.staked_fraction, 0.0);
+  EXPECT_GT(varied.trees.max_trunk_diameter, SceneOptions{}.trees.max_trunk_diameter);
+  SceneOptions same_trees = varied, defaults;
+  same_trees.trees = defaults.trees;
+  EXPECT_EQ(SceneOptionsToYaml(same_trees, false), SceneOptionsToYaml(defaults, false));
+}
+
 SceneOptions SmallScene() {
   SceneOptions o;
   o.street.length = 140;

@@ -31,8 +31,10 @@ struct ForestOptions {
   int trees = 200;
   /// Maximum depth of a tree [levels].
   int max_depth = 20;
-  /// A node with fewer training samples is not split [count].
-  int min_sample_count = 2;
+  /// A node with fewer training samples is not split [count]. 4 keeps the model trained with
+  /// the varied-street drives under the repository's file limit (2 gave a 2.1 MB file) at the
+  /// same held-out and real-scan figures, within what retraining moves.
+  int min_sample_count = 4;
   /// Features tried per split [count]; 0 = sqrt(feature count). OpenCV's sqrt (26 of 673)
   /// rarely offers a split the few metric features among the 640 ESF bins; 160 gave held-out
   /// simulated pole F1 0.91 -> 0.93 and tree F1 0.84 -> 0.92 (80: 0.92 / 0.89, 320: worse
