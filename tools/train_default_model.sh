@@ -46,31 +46,26 @@ mkdir -p "$SIM_DIR"
 echo "$stamp" > "$SIM_DIR/simulator_stamp"
 
 samples=()
+# A simulated drive (simulated and mapped unless already there) as two sources: every 4th scan
+# and the accumulated map. usage: add_drive DIR SEED SCENE_FILE
+add_drive() {
+  local drive="$1" seed="$2" scene="$3"
+  if [[ ! -d "$drive" ]]; then
+    "$LM" simulate --output "$drive" --seed "$seed" --frames 100 --quiet --progress none \
+      --scene "$scene" --set sim.cameras.enabled=false --set sim.lidar.azimuth_steps=2083
+  fi
+  if [[ ! -f "$drive/map.pcd" ]]; then
+    "$LM" build-map --input "$(ls -d "$drive"/*/*_sync | head -1)" --output "$drive/map.pcd" \
+      --quiet --progress none > /dev/null
+  fi
+  samples+=(--samples "sim:$drive@4" --samples "map:$drive/map.pcd")
+}
 # Seeds 1, 10 and 11 are left out: they are the held-out test drives of the README.
 for seed in 2 3 4 5 6 7 8 9 12 13 14 15; do
-  drive="$SIM_DIR/sim$seed"
-  if [[ ! -d "$drive" ]]; then
-    "$LM" simulate --output "$drive" --seed "$seed" --frames 100 --quiet --progress none \
-      --set sim.cameras.enabled=false --set sim.lidar.azimuth_steps=2083
-  fi
-  if [[ ! -f "$drive/map.pcd" ]]; then
-    "$LM" build-map --input "$(ls -d "$drive"/*/*_sync | head -1)" --output "$drive/map.pcd" \
-      --quiet --progress none > /dev/null
-  fi
-  samples+=(--samples "sim:$drive@4" --samples "map:$drive/map.pcd")
+  add_drive "$SIM_DIR/sim$seed" "$seed" datasets/street_default.yaml
 done
 for seed in 16 17 18 19 20 21; do
-  drive="$SIM_DIR/varied$seed"
-  if [[ ! -d "$drive" ]]; then
-    "$LM" simulate --output "$drive" --seed "$seed" --frames 100 --quiet --progress none \
-      --scene datasets/street_varied.yaml \
-      --set sim.cameras.enabled=false --set sim.lidar.azimuth_steps=2083
-  fi
-  if [[ ! -f "$drive/map.pcd" ]]; then
-    "$LM" build-map --input "$(ls -d "$drive"/*/*_sync | head -1)" --output "$drive/map.pcd" \
-      --quiet --progress none > /dev/null
-  fi
-  samples+=(--samples "sim:$drive@4" --samples "map:$drive/map.pcd")
+  add_drive "$SIM_DIR/varied$seed" "$seed" datasets/street_varied.yaml
 done
 if [[ -d "$DATA/dales_objects" ]]; then
   samples+=(--samples "dales:$DATA/dales_objects")

@@ -1,6 +1,6 @@
 // Trees: a trunk cylinder reaching into an irregular crown made of jittered ellipsoids, with a
-// few thin branches below the crown and, when asked for, stakes. Some are planted in rows whose crowns touch; the rest
-// stand alone in tree pits or front yards.
+// few thin branches below the crown and, when asked for, stakes. Some are planted in rows whose
+// crowns touch; the rest stand alone in tree pits or front yards.
 #include "scene_builder.h"
 
 #include <Eigen/Geometry>
@@ -65,7 +65,7 @@ void AddLowBranches(SceneBuilder& b, SimLandmark& tree, const TreeShape& t,
 // guard, it moves with it); drawn from a stream of their own and not reserving ground, so they
 // never move the layout (a pole placed beside the tree may, rarely, stand among them).
 void AddStakes(SceneBuilder& b, SimLandmark& tree, const TreeShape& t,
-                 const Eigen::Vector3d& foot) {
+               const Eigen::Vector3d& foot) {
   RandomStream r = b.Stream(0x7d000000ull + b.scene.landmarks.size());
   if (!r.Chance(b.scene.options.trees.staked_fraction)) return;
   const Eigen::Vector3f wood(0.36f, 0.27f, 0.17f);
@@ -104,8 +104,8 @@ void AddStakes(SceneBuilder& b, SimLandmark& tree, const TreeShape& t,
               "stake", wood, 0.34f, semantic::kTrunk, Pattern::kBark);
   }
   const double board_z = top - r.Uniform(0.1, 0.3);
-  for (int i = 0; i < count && count > 1; ++i) {
-    if (count == 2 && i == 1) break;  // two posts share one board
+  const int boards = count == 2 ? 1 : count;  // two posts share one board
+  for (int i = 0; i < boards; ++i) {
     const Eigen::Vector3d a = posts[i], c = posts[(i + 1) % count];
     const Eigen::Vector3d mid = 0.5 * (a + c) + Eigen::Vector3d(0, 0, 0.3 + board_z);
     const Eigen::Vector3d along = (c - a).normalized();
@@ -113,9 +113,9 @@ void AddStakes(SceneBuilder& b, SimLandmark& tree, const TreeShape& t,
     frame.col(0) = along;
     frame.col(2) = Eigen::Vector3d::UnitZ();
     frame.col(1) = frame.col(2).cross(along);
-    b.AddPart(tree,
-              MakeBox(mid, frame, Eigen::Vector3d(0.5 * (c - a).norm() + stake_radius, 0.012, 0.05), 0),
-              "stake", wood, 0.34f, semantic::kTrunk, Pattern::kBark);
+    const Eigen::Vector3d half_size(0.5 * (c - a).norm() + stake_radius, 0.012, 0.05);
+    b.AddPart(tree, MakeBox(mid, frame, half_size, 0), "stake", wood, 0.34f, semantic::kTrunk,
+              Pattern::kBark);
   }
 }
 

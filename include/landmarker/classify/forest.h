@@ -31,9 +31,10 @@ struct ForestOptions {
   int trees = 200;
   /// Maximum depth of a tree [levels].
   int max_depth = 20;
-  /// A node with fewer training samples is not split [count]. 4 keeps the model trained with
-  /// the varied-street drives under the repository's file limit (2 gave a 2.1 MB file) at the
-  /// same held-out and real-scan figures, within what retraining moves.
+  /// A node with fewer training samples is not split [count]. 4 keeps the shipped model (with
+  /// the varied-street drives) under the repository's 2 MiB file limit at 2.03 MB; with 2 the
+  /// model without seq 07 alone took 2.06 MB. Held-out and real-scan figures moved within what
+  /// retraining moves.
   int min_sample_count = 4;
   /// Features tried per split [count]; 0 = sqrt(feature count). OpenCV's sqrt (26 of 673)
   /// rarely offers a split the few metric features among the 640 ESF bins; 160 gave held-out
