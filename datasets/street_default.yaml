@@ -63,6 +63,8 @@ clutter:
   fence_probability: 0.7
   # chance that a tuft of weeds or grass grows at the foot of a pole or tree
   foot_weeds: 0.6
+  # chance that a litter bin hangs on a pole, or a bicycle or low bush stands against it
+  pole_clutter: 0.0
 
 # pole-like landmarks by kind (ground truth class 'pole')
 poles:

@@ -114,5 +114,6 @@ void AddPoles(SceneBuilder& builder);
 void AddCars(SceneBuilder& builder);
 void AddBushes(SceneBuilder& builder);
 void AddFootWeeds(SceneBuilder& builder);
+void AddPoleClutter(SceneBuilder& builder);
 
 }  // namespace landmarker::sim

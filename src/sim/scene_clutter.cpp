@@ -1,6 +1,6 @@
 // Parked cars along both kerbs (body, cabin, wheels), bushes (unions of ellipsoids) in front
-// yards and on the sidewalk edge, and weeds at the feet of poles and trees: the clutter that
-// occludes and touches the landmarks.
+// yards and on the sidewalk edge, weeds at the feet of poles and trees, and bins, bicycles and
+// low bushes against poles: the clutter that occludes and touches the landmarks.
 #include "scene_builder.h"
 
 #include <Eigen/Geometry>
@@ -127,6 +127,78 @@ void AddFootWeeds(SceneBuilder& b) {
       b.AddShape(MakeEllipsoid(
           c, rot, Eigen::Vector3d(r.Uniform(0.12, 0.3), r.Uniform(0.1, 0.25), r.Uniform(0.1, 0.35)),
           surface));
+    }
+  }
+}
+
+namespace {
+
+// A bicycle standing against a pole: two tyres as rings of short tubes, a diamond frame and a
+// handlebar, in a vertical plane beside the pole's axis.
+void BuildBicycle(SceneBuilder& b, RandomStream& r, const SimLandmark& pole, double az) {
+  const Eigen::Vector3d out(std::cos(az), std::sin(az), 0.0);
+  const Eigen::Vector3d along(-out.y(), out.x(), 0.0);
+  const Eigen::Vector3d centre = pole.base + out * (0.5 * pole.diameter + r.Uniform(0.05, 0.2)) +
+                                 along * r.Uniform(-0.3, 0.3);
+  auto at = [&](double x, double y, double z) {
+    return Eigen::Vector3d(centre + along * x + out * y + Eigen::Vector3d(0, 0, z));
+  };
+  const Eigen::Vector3f paint = r.Chance(0.5) ? Eigen::Vector3f(0.1f, 0.1f, 0.12f)
+                                              : Eigen::Vector3f(0.5f, 0.08f, 0.06f);
+  const int frame = b.NewSurface(paint, 0.45f, semantic::kOther);
+  const int rubber = b.NewSurface({0.03f, 0.03f, 0.03f}, 0.1f, semantic::kOther);
+  const double wheel = r.Uniform(0.3, 0.35), axle = 0.52;
+  constexpr int kTyreSegments = 12;
+  for (const double x : {-axle, axle}) {
+    for (int k = 0; k < kTyreSegments; ++k) {
+      const double a0 = 2.0 * M_PI * k / kTyreSegments, a1 = 2.0 * M_PI * (k + 1) / kTyreSegments;
+      b.AddShape(MakeCylinder(at(x + wheel * std::cos(a0), 0, wheel + wheel * std::sin(a0)),
+                              at(x + wheel * std::cos(a1), 0, wheel + wheel * std::sin(a1)), 0.02,
+                              rubber));
+    }
+  }
+  const Eigen::Vector3d rear = at(-axle, 0, wheel), front = at(axle, 0, wheel);
+  const Eigen::Vector3d seat = at(-0.15, 0, 0.85), crank = at(-0.05, 0, 0.3), head = at(0.4, 0, 0.8);
+  const Eigen::Vector3d tubes[][2] = {{rear, seat}, {seat, crank}, {crank, rear}, {crank, head},
+                                      {seat, head}, {head, front}, {head, at(0.42, 0, 1.0)},
+                                      {at(0.42, -0.28, 1.0), at(0.42, 0.28, 1.0)}};
+  for (const auto& tube : tubes) b.AddShape(MakeCylinder(tube[0], tube[1], 0.018, frame));
+}
+
+}  // namespace
+
+// Real poles rarely stand alone in their lower metre: litter bins hang on sign posts, bicycles
+// are locked to them, low bushes grow against them. One such object at some poles; none is part
+// of the landmark.
+void AddPoleClutter(SceneBuilder& b) {
+  const double chance = b.scene.options.clutter.pole_clutter;
+  for (std::size_t i = 0; i < b.scene.landmarks.size(); ++i) {
+    const SimLandmark& l = b.scene.landmarks[i];
+    if (l.class_name != "pole") continue;
+    RandomStream r = b.Stream(0x7e000000ull + i);  // one per landmark: never moves another's
+    if (!r.Chance(chance)) continue;
+    const double az = r.Uniform(0, 2 * M_PI);
+    const Eigen::Vector3d out(std::cos(az), std::sin(az), 0.0);
+    const double pick = r.Uniform();
+    if (pick < 0.4) {  // litter bin on the shaft
+      const double radius = r.Uniform(0.15, 0.22), bottom = r.Uniform(0.35, 0.65);
+      const Eigen::Vector3d axis = l.base + out * (0.5 * l.diameter + radius + 0.01);
+      const Eigen::Vector3f colours[] = {{0.3f, 0.32f, 0.33f}, {0.1f, 0.25f, 0.12f}, {0.8f, 0.35f, 0.05f}};
+      const int surface = b.NewSurface(colours[r.Int(0, 2)], 0.4f, semantic::kOther);
+      b.AddShape(MakeCylinder(axis + Eigen::Vector3d(0, 0, bottom),
+                              axis + Eigen::Vector3d(0, 0, bottom + r.Uniform(0.45, 0.65)), radius,
+                              surface));
+    } else if (pick < 0.7) {
+      BuildBicycle(b, r, l, az);
+    } else {  // low bush against the pole
+      const Eigen::Vector3d semi(r.Uniform(0.3, 0.55), r.Uniform(0.25, 0.45), r.Uniform(0.35, 0.55));
+      const Eigen::Vector3d c = l.base + out * (0.5 * l.diameter + semi.x() * r.Uniform(0.3, 0.8)) +
+                                Eigen::Vector3d(0, 0, 0.85 * semi.z());
+      const float g = static_cast<float>(r.Uniform(0.8, 1.2));
+      const int surface = b.NewSurface({0.06f * g, 0.15f * g, 0.04f * g}, 0.38f,
+                                       semantic::kVegetation, Pattern::kLeaves);
+      b.AddShape(MakeEllipsoid(c, Eigen::AngleAxisd(az, Eigen::Vector3d::UnitZ()).toRotationMatrix(),
+                               semi, surface));
     }
   }
 }

@@ -314,5 +314,68 @@ TEST(SimScene, FootWeedsGrowAtTheChosenShareOfLandmarks) {
   EXPECT_LT(with, static_cast<int>(shipped.landmarks.size()));
 }
 
+TEST(SimScene, PoleClutterPutsOneBinBicycleOrBushInEachPolesLowerMetre) {
+  SceneOptions options;
+  options.clutter.pole_clutter = 1.0;
+  const SimScene scene = GenerateScene(options, 3);
+  const SimScene bare = GenerateScene(SceneOptions{}, 3);
+  // Clutter is drawn last and apart from the layout: the bare scene is a prefix of this one.
+  ASSERT_EQ(bare.landmarks.size(), scene.landmarks.size());
+  for (std::size_t i = 0; i < bare.landmarks.size(); ++i) {
+    EXPECT_EQ(bare.landmarks[i].base, scene.landmarks[i].base);
+  }
+  ASSERT_GT(scene.shapes.size(), bare.shapes.size());
+  for (std::size_t i = 0; i < bare.shapes.size(); ++i) {
+    EXPECT_EQ(bare.shapes[i].p0, scene.shapes[i].p0) << "shape " << i;
+  }
+  std::vector<const SimLandmark*> poles;
+  for (const SimLandmark& l : scene.landmarks) {
+    if (l.class_name == "pole") poles.push_back(&l);
+  }
+  ASSERT_GT(poles.size(), 20u);
+  // Each added shape belongs to no landmark and stands in a pole's lower 1.35 m, within 1.4 m of
+  // its axis; per surface: a bin (one wide cylinder), a bush (one leafy ellipsoid) or a bicycle
+  // (frame: 8 thin tubes; tyres: 24 short ones).
+  std::map<int, std::vector<const Shape*>> by_surface;
+  for (std::size_t i = bare.shapes.size(); i < scene.shapes.size(); ++i) {
+    const Shape& shape = scene.shapes[i];
+    EXPECT_EQ(scene.SurfaceOf(static_cast<int>(i)).landmark, 0);
+    const Eigen::Vector3d& at = shape.p0;
+    double nearest = 1e9, base_z = 0.0;
+    for (const SimLandmark* pole : poles) {
+      const double d = (at.head<2>() - pole->base.head<2>()).norm();
+      if (d < nearest) nearest = d, base_z = pole->base.z();
+    }
+    EXPECT_LT(nearest, 1.4) << "shape " << i;
+    const bool round = shape.type == ShapeType::kEllipsoid;
+    const double top = round ? at.z() + shape.extent.z() : std::max(shape.p0.z(), shape.p1.z());
+    const double bottom = round ? at.z() - shape.extent.z() : std::min(shape.p0.z(), shape.p1.z());
+    EXPECT_LT(top, base_z + 1.35) << "shape " << i;
+    EXPECT_GT(bottom, base_z - 0.1) << "shape " << i;
+    by_surface[shape.surface].push_back(&shape);
+  }
+  int bins = 0, bushes = 0, frames = 0, tyres = 0;
+  for (const auto& [surface, shapes] : by_surface) {
+    const Shape& first = *shapes.front();
+    if (first.type == ShapeType::kEllipsoid) {
+      ++bushes;
+      EXPECT_EQ(scene.surfaces[static_cast<std::size_t>(surface)].semantic, semantic::kVegetation);
+    } else if (shapes.size() == 1) {
+      ++bins;
+      EXPECT_GE(first.extent.x(), 0.15 - 1e-9);
+    } else if (shapes.size() == 8) {
+      ++frames;
+    } else {
+      ++tyres;
+      EXPECT_EQ(shapes.size(), 24u);
+    }
+  }
+  EXPECT_EQ(frames, tyres);
+  EXPECT_EQ(bins + bushes + frames, static_cast<int>(poles.size()));
+  EXPECT_GT(bins, 3);
+  EXPECT_GT(bushes, 3);
+  EXPECT_GT(frames, 3);
+}
+
 }  // namespace
 }  // namespace landmarker::sim

@@ -86,6 +86,9 @@ struct ClutterOptions {
   int bushes = 30;
   double fence_probability = 0.7;  ///< chance that a gap between buildings is fenced
   double foot_weeds = 0.6;         ///< chance that weeds grow at a pole's or tree's foot
+  /// Chance that a litter bin hangs on a pole, or a bicycle or a low bush stands against it
+  /// (what widens real poles' lower metre); 0 in the default street, raised for training drives.
+  double pole_clutter = 0.0;
 
   void Visit(FieldVisitor& v) {
     v.Field("cars", cars, "parked cars along both kerbs", Bounds{0, 1000});
@@ -94,6 +97,9 @@ struct ClutterOptions {
             "chance that a gap between buildings is closed by a fence", kUnit);
     v.Field("foot_weeds", foot_weeds,
             "chance that a tuft of weeds or grass grows at the foot of a pole or tree", kUnit);
+    v.Field("pole_clutter", pole_clutter,
+            "chance that a litter bin hangs on a pole, or a bicycle or low bush stands against it",
+            kUnit);
   }
 };
 
