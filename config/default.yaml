@@ -215,6 +215,30 @@ stitching:
   # a near-vertical fragment also joins a wider one above it (a shaft under its sign board, a trunk under its crown)
   any_shape_above: true
 
+# shaft continuation (a sign post under a tree whose upper part joined the tree's cluster):
+# a thin, upright fragment (at most max_width wide, at least min_height tall) takes from
+# another cluster the points that continue its shaft: starting within seed_radius of its
+# axis and at most max_gap above its top, grown by clustering-tolerance steps inside a
+# cylinder of radius around the axis. The other cluster must stand elsewhere (its foot at
+# least min_separation from the axis); what is left of it is clustered again.
+shafts:
+  # give a shaft fragment the points that continue it in another cluster
+  enabled: true
+  # a fragment is at most this wide in x and y [m]
+  max_width: 0.3
+  # ... and at least this tall [m]
+  min_height: 0.5
+  # the continuation starts within this xy distance of the fragment's top [m]
+  seed_radius: 0.15
+  # ... at most this far above the fragment's top [m]
+  max_gap: 1.0
+  # the continuation grows inside this xy distance of the axis [m]
+  radius: 0.4
+  # the other cluster's foot is at least this far from the fragment's axis [m]
+  min_separation: 1.0
+  # smallest continuation [points]
+  min_points: 5
+
 # stem splitting of wide clusters (a pole beside a tree, a sign post under a crown): in the
 # slice slice_low..slice_high above a cluster's lowest point, xy cells whose points span
 # min_span of the slice's height are stem cells; connected stem cells no wider than

@@ -135,6 +135,7 @@ std::vector<std::string> DetectionOptions::Check() {
   add("clustering", segmentation.clustering.Check());
   add("columns", CheckFields(segmentation.columns));
   add("stitching", CheckFields(segmentation.stitching));
+  add("shafts", CheckFields(segmentation.shafts));
   add("stems", segmentation.stems.Check());
   add("geometry", CheckFields(segmentation.geometry));
   add("rules", CheckFields(rules));

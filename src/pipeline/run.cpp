@@ -54,6 +54,7 @@ DetectionOptions DetectionOptionsFromConfig(const Config& config) {
   options.segmentation.clustering = config.clustering;
   options.segmentation.columns = config.columns;
   options.segmentation.stitching = config.stitching;
+  options.segmentation.shafts = config.shafts;
   options.segmentation.stems = config.stems;
   options.segmentation.geometry = config.geometry;
   options.rules = config.rules;

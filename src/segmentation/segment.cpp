@@ -90,6 +90,11 @@ SegmentationResult Segment(const PointCloud& map, const SegmentationOptions& opt
     clusters = StitchClusters(inliers, clusters, options.stitching);
     report("stitching", clock.Lap(), before, clusters.size());
   }
+  if (options.shafts.enabled) {
+    const std::size_t before = clusters.size();
+    clusters = ContinueShafts(inliers, clusters, options.clustering.tolerance, options.shafts);
+    report("shafts", clock.Lap(), before, clusters.size());
+  }
   if (options.stems.enabled) {
     const std::size_t before = clusters.size();
     clusters = SplitStems(inliers, clusters, options.clustering.tolerance, options.stems);

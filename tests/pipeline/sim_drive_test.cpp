@@ -4,12 +4,16 @@
 // The thresholds sit a little below the figures measured on this drive, so a regression in the
 // front end, the features or the model fails here. A short drive keeps it fast.
 #include "landmarker/classify/forest.h"
+#include "landmarker/core/atomic_file.h"
 #include "sim_cache.h"
 #include "test_support.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <Eigen/Core>
+
+#include <algorithm>
 #include <cstdio>
 
 namespace landmarker {
@@ -77,6 +81,48 @@ TEST(SimulatedDrive, ForestFindsPolesAndTreesRulesFindPoles) {
   ASSERT_FALSE(rules.is_null());
   EXPECT_GE(rules["recall"].get<double>(), kRulesPoleRecall);
   EXPECT_GE(rules["precision"].get<double>(), kRulesPolePrecision);
+}
+
+// Labelling drive seed 3 (40 frames) has a sign post (ground truth 18, 2.98 m) 1.7 m from a
+// tree (19). Its shaft is cut at 1.2-1.5 m; above the cut, the shaft and the plate touch the
+// tree's low branch. Before shaft continuation the tree's cluster took them, and the post was a
+// 1.76 m pole whose masks missed its plate (and the tree a 0.53 "tree" with the plate).
+TEST(SimulatedDrive, SignPostBesideATreeKeepsItsUpperShaftAndPlate) {
+  const test::SimDrive sim =
+      test::CachedSimDrive(40, {"--seed", "3", "--set", "sim.cameras.enabled=false"});
+  ASSERT_FALSE(sim.drive.empty());
+  const auto truth = nlohmann::json::parse(ReadFileToString(sim.ground_truth / "landmarks.json"));
+  nlohmann::json post, tree;
+  for (const auto& l : truth["landmarks"]) {
+    if (l["id"] == 18) post = l;
+    if (l["id"] == 19) tree = l;
+  }
+  ASSERT_FALSE(post.is_null());
+  ASSERT_EQ(post["subtype"], "sign_post");
+  ASSERT_EQ(tree["class"], "tree");
+  const auto xy = [](const nlohmann::json& l) {
+    return Eigen::Vector2d(l["base"][0].get<double>(), l["base"][1].get<double>());
+  };
+  ASSERT_LT((xy(post) - xy(tree)).norm(), 2.0);  // the scene is still the one described
+
+  const fs::path dir = test::ScratchDir();
+  const fs::path map = dir / "map.pcd";
+  const auto built = test::RunCli({"build-map", "--input", sim.drive.string(), "--output",
+                                   map.string(), "--quiet", "--progress", "none"});
+  ASSERT_EQ(built.exit_code, 0) << built.err;
+  // The rules see the same clusters as the forest and need no model.
+  const auto detect = test::RunCli({"detect", "--map", map.string(), "--output",
+                                    (dir / "detect").string(), "--method", "rules", "--quiet",
+                                    "--progress", "none"});
+  ASSERT_EQ(detect.exit_code, 0) << detect.err;
+  const auto found =
+      nlohmann::json::parse(ReadFileToString(dir / "detect" / "candidates.json"));
+  double height = 0.0;
+  for (const auto& l : found["landmarks"]) {
+    if ((xy(l) - xy(post)).norm() < 0.3) height = std::max(height, l["height"].get<double>());
+  }
+  EXPECT_GT(height, 2.6) << "the post's cluster lacks its upper shaft";
+  EXPECT_LT(height, post["height"].get<double>() + 0.2);
 }
 
 }  // namespace

@@ -99,8 +99,8 @@ const bool kRegistered = Register({
         "for review), clusters.pcd (x y z, cluster, class = index into the landmark classes or\n"
         "-1), clusters.csv (one row per cluster; correct its class column and pass it to\n"
         "'train --samples clusters:FILE') and config.yaml. Prints a JSON summary on stdout.\n"
-        "Tune with the outliers, don, clustering, columns, stitching, geometry, rules and detect\n"
-        "sections (see print-config).",
+        "Tune with the outliers, don, clustering, columns, stitching, shafts, stems, geometry,\n"
+        "rules and detect sections (see print-config).",
     .options = {{"--map", "MAP", "the map (.pcd .ply .bin .xyz .las) (required)"},
                 {"--output", "DIR", "output folder (required)"},
                 {"--method", "rules|forest", "detector (default: detect.method = forest)"},

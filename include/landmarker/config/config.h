@@ -37,6 +37,7 @@ struct Config {
   ClusteringOptions clustering;
   ColumnOptions columns;
   StitchingOptions stitching;
+  ShaftOptions shafts;
   StemOptions stems;
   ClusterGeometryOptions geometry;
   RuleOptions rules;
@@ -91,6 +92,7 @@ struct Config {
               [&](FieldVisitor& s) { columns.Visit(s); });
     v.Section("stitching", StitchingOptions::kSectionDoc,
               [&](FieldVisitor& s) { stitching.Visit(s); });
+    v.Section("shafts", ShaftOptions::kSectionDoc, [&](FieldVisitor& s) { shafts.Visit(s); });
     v.Section("stems", StemOptions::kSectionDoc, [&](FieldVisitor& s) { stems.Visit(s); });
     v.Section("geometry", ClusterGeometryOptions::kSectionDoc,
               [&](FieldVisitor& s) { geometry.Visit(s); });

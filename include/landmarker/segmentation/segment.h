@@ -1,6 +1,6 @@
 #pragma once
 // The detection front end as one call: outlier removal -> DoN -> Euclidean clustering ->
-// column extraction -> stitching -> stem splitting -> per-cluster geometry, on a whole map. Returns the clusters (as indices into the
+// column extraction -> stitching -> shaft continuation -> stem splitting -> per-cluster geometry, on a whole map. Returns the clusters (as indices into the
 // map) with their geometry, and what each stage took and kept.
 
 #include "landmarker/core/point_cloud.h"
@@ -9,6 +9,7 @@
 #include "landmarker/segmentation/columns.h"
 #include "landmarker/segmentation/don.h"
 #include "landmarker/segmentation/outliers.h"
+#include "landmarker/segmentation/shafts.h"
 #include "landmarker/segmentation/stems.h"
 #include "landmarker/segmentation/stitching.h"
 
@@ -24,6 +25,7 @@ struct SegmentationOptions {
   ClusteringOptions clustering;
   ColumnOptions columns;
   StitchingOptions stitching;
+  ShaftOptions shafts;
   StemOptions stems;
   ClusterGeometryOptions geometry;
 };
