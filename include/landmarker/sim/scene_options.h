@@ -87,7 +87,8 @@ struct ClutterOptions {
   double fence_probability = 0.7;  ///< chance that a gap between buildings is fenced
   double foot_weeds = 0.6;         ///< chance that weeds grow at a pole's or tree's foot
   /// Chance that a litter bin hangs on a pole, or a bicycle or a low bush stands against it
-  /// (what widens real poles' lower metre); 0 in the default street, raised for training drives.
+  /// (what widens real poles' lower metre); 0 in both shipped streets (the README's "Poles with
+  /// clutter": training with it did not help the shipped model).
   double pole_clutter = 0.0;
 
   void Visit(FieldVisitor& v) {
