@@ -2,6 +2,7 @@
 
 #include "sorted_grid.h"
 #include "symmetric_eigen.h"
+#include "xy_cells.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +10,6 @@
 namespace landmarker {
 namespace {
 
-constexpr std::int64_t kCellBias = std::int64_t{1} << 30;  // keeps 2-D cell coordinates positive
 constexpr double kClutterMaxWidth = 2.0;       // wider clusters get no clutter figure [m]
 constexpr double kClutterRing[2] = {0.2, 0.7};  // ring outside the cluster's radius [m]
 constexpr double kClutterAboveGround = 0.5;    // ignore the ground and curbs [m]
@@ -18,11 +18,6 @@ constexpr double kOccluderClearance = 0.3;       // an occluder stands outside t
 constexpr double kOccluderBand = 0.5;            // it reaches up to the cluster's lowest point [m]
 constexpr double kOccluderAboveGround = 0.3;     // and is not the ground or a curb [m]
 constexpr std::size_t kOccluderMinPoints = 10;
-
-std::uint64_t CellKey(std::int64_t ix, std::int64_t iy) {
-  return (static_cast<std::uint64_t>(ix + kCellBias) << 32) |
-         static_cast<std::uint64_t>(iy + kCellBias);
-}
 
 /// The p-th percentile (0-100) of `values` by rank (reorders them).
 float Percentile(std::vector<float>& values, double p) {
@@ -71,7 +66,7 @@ MapContext::MapContext(const std::vector<Eigen::Vector3f>& points,
     const std::uint32_t i = index(static_cast<std::size_t>(k));
     const Eigen::Vector3f& p = points[i];
     keyed[static_cast<std::size_t>(k)] = {
-        CellKey(static_cast<std::int64_t>(std::floor(p.x() * inv)),
+        seg::XyCellKey(static_cast<std::int64_t>(std::floor(p.x() * inv)),
                 static_cast<std::int64_t>(std::floor(p.y() * inv))),
         i};
   }
@@ -93,16 +88,11 @@ MapContext::MapContext(const std::vector<Eigen::Vector3f>& points,
 
 std::size_t MapContext::CountInRing(const Eigen::Vector2d& xy, double r0, double r1, double z0,
                                     double z1) const {
-  const double cell = options_.ground_cell;
-  const auto x0 = static_cast<std::int64_t>(std::floor((xy.x() - r1) / cell));
-  const auto x1 = static_cast<std::int64_t>(std::floor((xy.x() + r1) / cell));
-  const auto y0 = static_cast<std::int64_t>(std::floor((xy.y() - r1) / cell));
-  const auto y1 = static_cast<std::int64_t>(std::floor((xy.y() + r1) / cell));
   const double a2 = r0 * r0, b2 = r1 * r1;
   std::size_t count = 0;
-  for (std::int64_t ix = x0; ix <= x1; ++ix) {
-    auto it = std::lower_bound(keys_.begin(), keys_.end(), CellKey(ix, y0));
-    for (; it != keys_.end() && *it <= CellKey(ix, y1); ++it) {
+  seg::ForEachXyColumn(xy, r1, options_.ground_cell, [&](std::int64_t, std::uint64_t first, std::uint64_t last) {
+    auto it = std::lower_bound(keys_.begin(), keys_.end(), first);
+    for (; it != keys_.end() && *it <= last; ++it) {
       const auto c = static_cast<std::size_t>(it - keys_.begin());
       for (std::uint32_t k = begin_[c]; k < begin_[c + 1]; ++k) {
         const Eigen::Vector3f& p = points_[k];
@@ -111,7 +101,7 @@ std::size_t MapContext::CountInRing(const Eigen::Vector2d& xy, double r0, double
         count += d2 >= a2 && d2 <= b2;
       }
     }
-  }
+  });
   return count;
 }
 
@@ -123,20 +113,15 @@ bool MapContext::GroundAt(const Eigen::Vector2d& xy, double radius, double& z) c
   for (double width = options_.ring_width, tries = 0; tries < 3; width *= 2.0, ++tries) {
     const double outer = inner + width;
     values.clear();
-    const auto x0 = static_cast<std::int64_t>(std::floor((xy.x() - outer) / cell));
-    const auto x1 = static_cast<std::int64_t>(std::floor((xy.x() + outer) / cell));
-    const auto y0 = static_cast<std::int64_t>(std::floor((xy.y() - outer) / cell));
-    const auto y1 = static_cast<std::int64_t>(std::floor((xy.y() + outer) / cell));
-    for (std::int64_t ix = x0; ix <= x1; ++ix) {
+    seg::ForEachXyColumn(xy, outer, cell, [&](std::int64_t ix, std::uint64_t first, std::uint64_t last) {
       const double cx = (static_cast<double>(ix) + 0.5) * cell - xy.x();
-      auto it = std::lower_bound(keys_.begin(), keys_.end(), CellKey(ix, y0));
-      for (; it != keys_.end() && *it <= CellKey(ix, y1); ++it) {
-        const auto iy = static_cast<std::int64_t>(*it & 0xffffffffu) - kCellBias;
-        const double cy = (static_cast<double>(iy) + 0.5) * cell - xy.y();
+      auto it = std::lower_bound(keys_.begin(), keys_.end(), first);
+      for (; it != keys_.end() && *it <= last; ++it) {
+        const double cy = (static_cast<double>(seg::XyCellY(*it)) + 0.5) * cell - xy.y();
         const double d = std::hypot(cx, cy);
         if (d >= inner && d <= outer) values.push_back(cell_z_[static_cast<std::size_t>(it - keys_.begin())]);
       }
-    }
+    });
     if (!values.empty()) {
       z = Percentile(values, options_.ring_percentile);
       return true;

@@ -2,6 +2,7 @@
 
 #include "landmarker/segmentation/clustering.h"
 #include "split_each.h"
+#include "xy_cells.h"
 
 #include <algorithm>
 #include <cmath>
@@ -14,20 +15,13 @@ struct CellIndex {
   double cell = 1.0;
   std::vector<std::pair<std::uint64_t, std::uint32_t>> items;  // (cell key, point), sorted
 
-  static std::uint64_t Key(std::int64_t ix, std::int64_t iy) {
-    return (static_cast<std::uint64_t>(ix + (std::int64_t{1} << 30)) << 32) |
-           static_cast<std::uint64_t>(iy + (std::int64_t{1} << 30));
-  }
-  std::int64_t Coord(double v) const { return static_cast<std::int64_t>(std::floor(v / cell)); }
   /// Calls f(point) for every point in the cells overlapping the disc (xy, radius).
   template <class F>
   void ForEachNear(const Eigen::Vector2d& xy, double radius, F&& f) const {
-    for (std::int64_t ix = Coord(xy.x() - radius); ix <= Coord(xy.x() + radius); ++ix) {
-      const std::uint64_t hi = Key(ix, Coord(xy.y() + radius));
-      auto it = std::lower_bound(items.begin(), items.end(),
-                                 std::make_pair(Key(ix, Coord(xy.y() - radius)), 0u));
-      for (; it != items.end() && it->first <= hi; ++it) f(it->second);
-    }
+    seg::ForEachXyColumn(xy, radius, cell, [&](std::int64_t, std::uint64_t first, std::uint64_t last) {
+      auto it = std::lower_bound(items.begin(), items.end(), std::make_pair(first, 0u));
+      for (; it != items.end() && it->first <= last; ++it) f(it->second);
+    });
   }
 };
 
@@ -46,7 +40,7 @@ std::vector<std::vector<std::uint32_t>> SplitOne(const std::vector<Eigen::Vector
   index.cell = r / 2.0;
   index.items.reserve(cluster.size());
   for (std::uint32_t i : cluster) {
-    index.items.emplace_back(CellIndex::Key(index.Coord(points[i].x()), index.Coord(points[i].y())), i);
+    index.items.emplace_back(seg::XyCellKeyOf(points[i].x(), points[i].y(), index.cell), i);
   }
   std::sort(index.items.begin(), index.items.end());
   // Per cell: the highest point. Seeds are cells whose top no cell within r exceeds.

@@ -1,8 +1,7 @@
 #include "landmarker/segmentation/shafts.h"
 
-#include "landmarker/core/cell_key.h"
-#include "landmarker/core/cube_grid.h"
 #include "landmarker/segmentation/clustering.h"
+#include "xy_cells.h"
 
 #include <algorithm>
 #include <cmath>
@@ -52,43 +51,16 @@ struct ColumnGrid {
   double edge = 1.0;
   std::vector<Item> items;  // sorted by (cell, point)
 
-  std::uint64_t Key(std::int64_t x, std::int64_t y) const { return CellKey(x, y, 0); }
   // Calls f(item) for every item in the cells overlapping the disc (xy, radius).
   template <class F>
   void ForEachNear(const Eigen::Vector2d& xy, double radius, F&& f) {
-    for (std::int64_t x = CellOf(xy.x() - radius, edge); x <= CellOf(xy.x() + radius, edge); ++x) {
-      for (std::int64_t y = CellOf(xy.y() - radius, edge); y <= CellOf(xy.y() + radius, edge); ++y) {
-        const std::uint64_t key = Key(x, y);
-        auto it = std::lower_bound(items.begin(), items.end(), key,
-                                   [](const Item& a, std::uint64_t k) { return a.cell < k; });
-        for (; it != items.end() && it->cell == key; ++it) f(*it);
-      }
-    }
-  }
-};
-
-// The positions of `at` connected to a seed by steps <= link (seeds included), ascending.
-std::vector<std::size_t> Grow(const std::vector<Eigen::Vector3f>& at, const std::vector<bool>& seed,
-                              float link) {
-  const CubeGrid grid(at, link);
-  std::vector<bool> reached = seed;
-  std::vector<std::uint32_t> stack;
-  for (std::uint32_t k = 0; k < at.size(); ++k) {
-    if (seed[k]) stack.push_back(k);
-  }
-  while (!stack.empty()) {
-    const std::uint32_t k = stack.back();
-    stack.pop_back();
-    grid.ForEachNeighbour(at[k], link, [&](std::uint32_t n, const Eigen::Vector3f&) {
-      if (!reached[n]) reached[n] = true, stack.push_back(n);
+    seg::ForEachXyColumn(xy, radius, edge, [&](std::int64_t, std::uint64_t first, std::uint64_t last) {
+      auto it = std::lower_bound(items.begin(), items.end(), first,
+                                 [](const Item& a, std::uint64_t k) { return a.cell < k; });
+      for (; it != items.end() && it->cell <= last; ++it) f(*it);
     });
   }
-  std::vector<std::size_t> out;
-  for (std::size_t k = 0; k < at.size(); ++k) {
-    if (reached[k]) out.push_back(k);
-  }
-  return out;
-}
+};
 
 }  // namespace
 
@@ -107,14 +79,17 @@ std::vector<std::vector<std::uint32_t>> ContinueShafts(
   for (std::size_t c = 0; c < clusters.size(); ++c) {
     for (std::uint32_t i : clusters[c]) {
       const Eigen::Vector3f& p = points[i];
-      grid.items.push_back({grid.Key(CellOf<double>(p.x(), grid.edge), CellOf<double>(p.y(), grid.edge)),
-                            i, static_cast<std::int32_t>(c)});
+      grid.items.push_back({seg::XyCellKeyOf(p.x(), p.y(), grid.edge), i, static_cast<std::int32_t>(c)});
     }
   }
   std::sort(grid.items.begin(), grid.items.end(), [](const auto& a, const auto& b) {
     return a.cell != b.cell ? a.cell < b.cell : a.point < b.point;
   });
 
+  ClusteringOptions linked;  // every part, however small
+  linked.tolerance = link;
+  linked.min_points = 1;
+  linked.max_points = std::numeric_limits<int>::max();
   std::vector<bool> lost(clusters.size(), false);
   bool moved = false;
   const double seed_r2 = o.seed_radius * o.seed_radius, r2 = o.radius * o.radius;
@@ -138,18 +113,21 @@ std::vector<std::vector<std::uint32_t>> ContinueShafts(
     for (auto& [b, items] : inside) {
       const Extent& other = extents[static_cast<std::size_t>(b)];
       if ((other.foot - axis).norm() < o.min_separation) continue;  // stands on the fragment
-      std::vector<Eigen::Vector3f> at;
-      std::vector<bool> seed;
-      for (const ColumnGrid::Item* item : items) {
-        const Eigen::Vector3f& p = points[item->point];
-        at.push_back(p);
-        seed.push_back(p.z() <= fragment.z_max + o.max_gap &&
-                       (p.head<2>().cast<double>() - axis).squaredNorm() <= seed_r2);
+      // The shaft: the parts of these points that hold a seed near the fragment's top.
+      std::map<std::uint32_t, ColumnGrid::Item*> item_of;
+      std::vector<std::uint32_t> subset;
+      for (ColumnGrid::Item* item : items) item_of[item->point] = item, subset.push_back(item->point);
+      const auto is_seed = [&](std::uint32_t i) {
+        const Eigen::Vector3f& p = points[i];
+        return p.z() <= fragment.z_max + o.max_gap &&
+               (p.head<2>().cast<double>() - axis).squaredNorm() <= seed_r2;
+      };
+      std::vector<std::uint32_t> shaft;
+      for (const auto& part : EuclideanClusters(points, subset, linked)) {
+        if (std::any_of(part.begin(), part.end(), is_seed)) shaft.insert(shaft.end(), part.begin(), part.end());
       }
-      if (std::find(seed.begin(), seed.end(), true) == seed.end()) continue;
-      const std::vector<std::size_t> shaft = Grow(at, seed, static_cast<float>(link));
       if (static_cast<int>(shaft.size()) < o.min_points) continue;
-      for (std::size_t k : shaft) items[k]->cluster = static_cast<std::int32_t>(a);
+      for (std::uint32_t i : shaft) item_of[i]->cluster = static_cast<std::int32_t>(a);
       lost[static_cast<std::size_t>(b)] = true;
       moved = true;
     }
@@ -160,10 +138,6 @@ std::vector<std::vector<std::uint32_t>> ContinueShafts(
   // been its only bridge between parts).
   std::vector<std::vector<std::uint32_t>> members(clusters.size());
   for (const ColumnGrid::Item& item : grid.items) members[static_cast<std::size_t>(item.cluster)].push_back(item.point);
-  ClusteringOptions again;
-  again.tolerance = link;
-  again.min_points = 1;
-  again.max_points = std::numeric_limits<int>::max();
   std::vector<std::vector<std::uint32_t>> out;
   for (std::size_t c = 0; c < clusters.size(); ++c) {
     std::vector<std::uint32_t>& m = members[c];
@@ -173,7 +147,7 @@ std::vector<std::vector<std::uint32_t>> ContinueShafts(
       out.push_back(std::move(m));
       continue;
     }
-    for (auto& piece : EuclideanClusters(points, m, again)) out.push_back(std::move(piece));
+    for (auto& piece : EuclideanClusters(points, m, linked)) out.push_back(std::move(piece));
   }
   std::sort(out.begin(), out.end(), [](const auto& x, const auto& y) { return x.front() < y.front(); });
   return out;
