@@ -154,12 +154,14 @@ MaskEvalTotals EvaluateInstances(const std::vector<EvalInstance>& ours, const st
     if (match_of_truth[j] < 0) continue;
     ++t.matched;
     const auto i = static_cast<std::size_t>(match_of_truth[j]);
-    const double box_iou = BoxIou(BoxOfPixels(mine[i], width), truths[j].box);
+    const PixelBox our_box = BoxOfPixels(mine[i], width);
+    const double box_iou = BoxIou(our_box, truths[j].box);
     t.sum_mask_iou += iou_of_truth[j];
     t.sum_box_iou += box_iou;
     if (pairs) {
       pairs->push_back({ours[i].id, truths[j].id, static_cast<int>(truths[j].pixels.size()),
-                        static_cast<int>(mine[i].size()), iou_of_truth[j], box_iou});
+                        static_cast<int>(mine[i].size()), iou_of_truth[j], box_iou, our_box,
+                        truths[j].box});
     }
     if (large) ++t.truth_large_found;
   }

@@ -39,6 +39,23 @@ TEST(MaskEval, IdMatchingScoresIouAndUnmatched) {
   EXPECT_EQ(t.truth_large_found, 1);
 }
 
+TEST(MaskEval, MatchedPairsCarryBothBoxes) {
+  const auto truth = Truth(40, 30, {Rect(1, 0, 0, 10, 20)});
+  std::vector<MatchedPair> pairs;
+  EvaluateInstances({Rect(1, 2, 5, 10, 20)}, truth, 40, 30, {}, {}, {}, &pairs);
+  ASSERT_EQ(pairs.size(), 1u);
+  // Ours is the truth moved by (2, 5) px: the pair reports both boxes as they are.
+  EXPECT_EQ(pairs[0].our_box.x, 2);
+  EXPECT_EQ(pairs[0].our_box.y, 5);
+  EXPECT_EQ(pairs[0].our_box.w, 10);
+  EXPECT_EQ(pairs[0].our_box.h, 20);
+  EXPECT_EQ(pairs[0].truth_box.x, 0);
+  EXPECT_EQ(pairs[0].truth_box.y, 0);
+  EXPECT_EQ(pairs[0].truth_box.w, 10);
+  EXPECT_EQ(pairs[0].truth_box.h, 20);
+  EXPECT_NEAR(pairs[0].box_iou, 8.0 * 15.0 / (2 * 200.0 - 8.0 * 15.0), 1e-9);
+}
+
 TEST(MaskEval, IouMatchingIgnoresIds) {
   const auto truth = Truth(40, 30, {Rect(1, 0, 0, 10, 20)});
   MaskEvalOptions o;

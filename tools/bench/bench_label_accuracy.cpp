@@ -446,6 +446,7 @@ int main(int argc, char** argv) {
           int matched = 0;
           double iou = 0;
           double box_iou = 0;
+          double left = 0, right = 0, top = 0, bottom = 0;  // summed box side offsets, ours - truth [px]
           std::map<int, int> truth_ids;
         };
         std::map<int, Tally> tally;
@@ -454,16 +455,21 @@ int main(int argc, char** argv) {
           ++t.matched;
           t.iou += p.mask_iou;
           t.box_iou += p.box_iou;
+          t.left += p.our_box.x - p.truth_box.x;
+          t.right += (p.our_box.x + p.our_box.w) - (p.truth_box.x + p.truth_box.w);
+          t.top += p.our_box.y - p.truth_box.y;
+          t.bottom += (p.our_box.y + p.our_box.h) - (p.truth_box.y + p.truth_box.h);
           ++t.truth_ids[p.truth_id];
         }
         for (const auto& [id, count] : annotations_of) {
           const Tally& t = tally[id];
           std::string matched_ids;
           for (const auto& [truth_id, n] : t.truth_ids) matched_ids += fmt::format(" {}x{}", truth_id, n);
-          std::printf("  landmark %d: %d annotations, %d matched (mask IoU %.3f, box IoU %.3f), %d unmatched; truth%s\n",
-                      id, count, t.matched, t.matched ? t.iou / t.matched : 0.0,
-                      t.matched ? t.box_iou / t.matched : 0.0, count - t.matched,
-                      matched_ids.empty() ? " none" : matched_ids.c_str());
+          const double n = std::max(t.matched, 1);
+          std::printf("  landmark %d: %d annotations, %d matched (mask IoU %.3f, box IoU %.3f; box sides ours - "
+                      "truth: left %+.1f right %+.1f top %+.1f bottom %+.1f px), %d unmatched; truth%s\n",
+                      id, count, t.matched, t.iou / n, t.box_iou / n, t.left / n, t.right / n, t.top / n,
+                      t.bottom / n, count - t.matched, matched_ids.empty() ? " none" : matched_ids.c_str());
         }
       }
       if (by_landmark) {

@@ -54,6 +54,7 @@ struct MatchedPair {
   int our_pixels = 0;
   double mask_iou = 0.0;
   double box_iou = 0.0;
+  PixelBox our_box, truth_box;  ///< the boxes box_iou compares (truth: outside the ignore mask)
 };
 
 /// Scores one image (matched pairs appended to `pairs` when given). `truth` is width*height row-major ids; `only_ids` (if not empty) restricts
