@@ -122,6 +122,7 @@ std::vector<std::vector<std::uint32_t>> ContinueShafts(
         return p.z() <= fragment.z_max + o.max_gap &&
                (p.head<2>().cast<double>() - axis).squaredNorm() <= seed_r2;
       };
+      if (std::none_of(subset.begin(), subset.end(), is_seed)) continue;
       std::vector<std::uint32_t> shaft;
       for (const auto& part : EuclideanClusters(points, subset, linked)) {
         if (std::any_of(part.begin(), part.end(), is_seed)) shaft.insert(shaft.end(), part.begin(), part.end());
