@@ -67,7 +67,7 @@ MapContext::MapContext(const std::vector<Eigen::Vector3f>& points,
     const Eigen::Vector3f& p = points[i];
     keyed[static_cast<std::size_t>(k)] = {
         seg::XyCellKey(static_cast<std::int64_t>(std::floor(p.x() * inv)),
-                static_cast<std::int64_t>(std::floor(p.y() * inv))),
+                       static_cast<std::int64_t>(std::floor(p.y() * inv))),
         i};
   }
   seg::ParallelSort(keyed);
