@@ -60,15 +60,13 @@ MapContext::MapContext(const std::vector<Eigen::Vector3f>& points,
   const std::size_t n = subset.empty() ? points.size() : subset.size();
   auto index = [&](std::size_t i) { return subset.empty() ? static_cast<std::uint32_t>(i) : subset[i]; };
   std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(n);
-  const double inv = 1.0 / options.ground_cell;
+  // The same cell rule as the queries (ForEachXyColumn): a point on a cell edge must be
+  // keyed into the cell a query looks it up in.
 #pragma omp parallel for schedule(static)
   for (std::int64_t k = 0; k < static_cast<std::int64_t>(n); ++k) {
     const std::uint32_t i = index(static_cast<std::size_t>(k));
     const Eigen::Vector3f& p = points[i];
-    keyed[static_cast<std::size_t>(k)] = {
-        seg::XyCellKey(static_cast<std::int64_t>(std::floor(p.x() * inv)),
-                       static_cast<std::int64_t>(std::floor(p.y() * inv))),
-        i};
+    keyed[static_cast<std::size_t>(k)] = {seg::XyCellKeyOf(p.x(), p.y(), options.ground_cell), i};
   }
   seg::ParallelSort(keyed);
   points_.resize(n);
