@@ -120,6 +120,12 @@ training:
   group_cell: 10.0
   # use every n-th scan of a drive [scans]
   scan_step: 1
+  # add each training object this many more times with a random share of its points [copies]; 0 = off
+  thinned_copies: 0
+  # thinned copies keep a share of the points drawn from [this, 1) [0-1]
+  thinned_min_keep: 0.3
+  # thinned copies have at least this many points [points]
+  thinned_min_points: 30
 
 # statistical outlier removal before the normals (PCL's rule: drop points whose mean
 # distance to their mean_k neighbours exceeds mean + std_multiplier * sigma). Raise

@@ -7,10 +7,13 @@
 # objects and the SemanticKITTI seq 07 scans of the real data folder (each used only when
 # present). Deterministic: the same inputs give the same model.
 # usage: tools/train_default_model.sh [BUILD_DIR] [--output M.yml.gz] [--samples KIND:PATH]...
+#                                     [--set section.key=value]...
 #   (real data: $LANDMARKER_DATA or ../shared/data)
 # --output writes the model (and M_report.txt beside it) elsewhere instead of replacing the
 # shipped one; each --samples adds a source to the recipe, e.g. a corrected clusters.csv:
 #   tools/train_default_model.sh build --output my.yml.gz --samples clusters:OUT/detect/clusters.csv
+# and each --set goes to `landmarker train` (training, features and forest settings), e.g.
+#   tools/train_default_model.sh build --output thin.yml.gz --set training.thinned_copies=1
 set -euo pipefail
 caller="$PWD"
 from_caller() { if [[ "$1" == /* ]]; then echo "$1"; else echo "$caller/$1"; fi; }
@@ -19,13 +22,17 @@ BUILD_DIR=build
 if [[ $# -gt 0 && "$1" != --* ]]; then BUILD_DIR="$1"; shift; fi
 MODEL=config/models/default.yml.gz
 extra=()
+settings=()
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --output) [[ $# -ge 2 ]] || { echo "--output needs a file" >&2; exit 2; }; MODEL="$(from_caller "$2")"; shift 2 ;;
     --samples)
       [[ $# -ge 2 && "$2" == *:* ]] || { echo "--samples needs KIND:PATH" >&2; exit 2; }
       extra+=(--samples "${2%%:*}:$(from_caller "${2#*:}")"); shift 2 ;;
-    *) echo "unknown argument '$1' (usage: $0 [BUILD_DIR] [--output M.yml.gz] [--samples KIND:PATH]...)" >&2; exit 2 ;;
+    --set)
+      [[ $# -ge 2 && "$2" == *=* ]] || { echo "--set needs section.key=value" >&2; exit 2; }
+      settings+=(--set "$2"); shift 2 ;;
+    *) echo "unknown argument '$1' (usage: $0 [BUILD_DIR] [--output M.yml.gz] [--samples KIND:PATH]... [--set section.key=value]...)" >&2; exit 2 ;;
   esac
 done
 [[ "$MODEL" == *.yml.gz || "$MODEL" == *.yml ]] || { echo "--output must end in .yml.gz or .yml" >&2; exit 2; }
@@ -84,7 +91,7 @@ samples+=("${extra[@]}")
 # model and one with --output) shared one temporary file and wrote into each other's report.
 tmp_report="$(mktemp "$REPORT.XXXXXX")"
 trap 'rm -f "$tmp_report"' EXIT
-"$LM" train --output "$MODEL" "${samples[@]}" --cv 5 --progress none --quiet > "$tmp_report"
+"$LM" train --output "$MODEL" "${samples[@]}" "${settings[@]}" --cv 5 --progress none --quiet > "$tmp_report"
 chmod 644 "$tmp_report"
 mv "$tmp_report" "$REPORT"
 cat "$REPORT"

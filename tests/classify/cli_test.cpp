@@ -173,6 +173,25 @@ TEST(TrainCli, AFourthClassFromAFolderEndsUpInTheModel) {
   EXPECT_EQ(j["results"][0]["class"], "hydrant");
 }
 
+TEST(TrainCli, ThinnedCopiesAddASparserCopyOfEachObject) {
+  const auto dir = test::ScratchDir();
+  WriteObjectFolder(dir / "objects", 4, false);  // 12 objects of 300-800 points
+  const auto r = test::RunCli(With({"train", "--output", (dir / "m.yml.gz").string(), "--samples",
+                                    "objects:" + (dir / "objects").string(), "--set",
+                                    "training.thinned_copies=2"},
+                                   kFast));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("thinned copies (training.thinned_copies 2): 24 objects"));
+  EXPECT_THAT(r.out, HasSubstr("(36 samples: none 12 pole 12 tree 12;"));
+  const auto bad = test::RunCli(With({"train", "--output", (dir / "n.yml.gz").string(), "--samples",
+                                      "objects:" + (dir / "objects").string(), "--set",
+                                      "training.thinned_min_keep=1.5"},
+                                     kFast));
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_THAT(bad.err, HasSubstr("training.thinned_min_keep"));
+  EXPECT_FALSE(fs::exists(dir / "n.yml.gz"));
+}
+
 TEST(ClassifyCli, ShippedModelLoadsAndClassifies) {
   const fs::path shipped = test::SourceDir() / "config" / "models" / "default.yml.gz";
   if (!fs::exists(shipped)) GTEST_SKIP() << "no shipped model at " << shipped;

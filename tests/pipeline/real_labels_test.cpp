@@ -74,7 +74,7 @@ TEST(RealData, HandLabelledScansScoreTheShippedForest) {
   std::printf("shipped forest on %zu hand-labelled real scans (%d labels):\n%s", scans.size(), labels,
               FormatEvaluationTable(report).c_str());
   if (scans.size() < 10) return;  // the floors below are for the full set
-  // Measured 0.62 / 0.73 (README); floors well below, to catch a broken model or front end.
+  // Measured 0.55 / 0.78 (README); floors well below, to catch a broken model or front end.
   EXPECT_GE(report.classes[0].f1, 0.35) << "pole";
   EXPECT_GE(report.classes[1].f1, 0.5) << "tree";
 }

@@ -42,7 +42,7 @@ int RunTrain(Invocation& invocation) {
   for (const std::string& text : invocation.All("--test")) test_specs.push_back(ParseSampleSpec(text));
   // Sample positions per source, for the per-source figures.
   std::vector<std::vector<std::size_t>> samples_of_spec;
-  auto load = [&](const std::vector<SampleSpec>& which, const char* title) {
+  auto load = [&](const std::vector<SampleSpec>& which, const char* title, bool thin) {
     std::vector<LabelledObject> objects;
     samples_of_spec.clear();
     std::printf("%s:\n", title);
@@ -60,9 +60,16 @@ int RunTrain(Invocation& invocation) {
         objects.push_back(std::move(o));
       }
     }
+    if (thin && config.training.thinned_copies > 0) {
+      std::vector<LabelledObject> copies =
+          ThinnedCopies(objects, config.training, static_cast<std::uint64_t>(config.forest.seed));
+      std::printf("  thinned copies (training.thinned_copies %d): %zu objects\n",
+                  config.training.thinned_copies, copies.size());
+      for (auto& o : copies) objects.push_back(std::move(o));
+    }
     return BuildTrainingSet(objects, config.features);
   };
-  const TrainingSet set = load(specs, "samples");
+  const TrainingSet set = load(specs, "samples", true);
   if (set.class_names.size() < 2) {
     throw InputError(spec_texts.front(), fmt::format("all samples are of class '{}': need at least "
                                                      "two classes",
@@ -93,7 +100,7 @@ int RunTrain(Invocation& invocation) {
   SaveForestModel(model, output);
 
   if (!test_specs.empty()) {
-    const TrainingSet test = load(test_specs, "test samples");
+    const TrainingSet test = load(test_specs, "test samples", false);
     std::printf("%s", FormatCrossValidation(EvaluateForest(model, test)).c_str());
   }
 

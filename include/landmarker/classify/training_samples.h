@@ -64,6 +64,14 @@ struct SampleOptions {
   double group_cell = 10.0;
   /// Use every n-th scan of a drive [scans].
   int scan_step = 1;
+  /// Each training object of every class is added this many more times with only a random
+  /// share of its points, so the forest also sees each object as a sparser sensor would
+  /// (real scans are sparser than the simulated HDL-64E maps) [copies]; 0 = off.
+  int thinned_copies = 0;
+  /// A thinned copy keeps a share of the points drawn uniformly from [thinned_min_keep, 1) [0-1].
+  double thinned_min_keep = 0.3;
+  /// No thinned copy is made with fewer points than this [points].
+  int thinned_min_points = 30;
 
   void Visit(FieldVisitor& v) {
     v.Field("label_rule", label_rule,
@@ -89,6 +97,15 @@ struct SampleOptions {
             "stays in one fold",
             Bounds{0.1, 1e6});
     v.Field("scan_step", scan_step, "use every n-th scan of a drive [scans]", Bounds{1, 1e6});
+    v.Field("thinned_copies", thinned_copies,
+            "add each training object this many more times with a random share of its points "
+            "[copies]; 0 = off",
+            Bounds{0, 100});
+    v.Field("thinned_min_keep", thinned_min_keep,
+            "thinned copies keep a share of the points drawn from [this, 1) [0-1]",
+            Bounds{0.01, 0.99});
+    v.Field("thinned_min_points", thinned_min_points,
+            "thinned copies have at least this many points [points]", Bounds{3, 1e9});
   }
 };
 
@@ -153,6 +170,14 @@ std::vector<std::string> LabelClustersByPositions(const std::vector<Eigen::Vecto
                                                   const std::vector<Eigen::Vector2d>& truth,
                                                   const std::vector<std::string>& truth_classes,
                                                   double max_distance);
+
+/// `options.thinned_copies` copies of each object with at least 2 * thinned_min_points points,
+/// each keeping a random share (uniform in [thinned_min_keep, 1), never below
+/// thinned_min_points) of its points; same class and cross-validation group as the object, so
+/// a copy never lands in another fold than its original. Deterministic: the draws depend only
+/// on `seed` and the objects' order.
+std::vector<LabelledObject> ThinnedCopies(const std::vector<LabelledObject>& objects,
+                                          const SampleOptions& options, std::uint64_t seed);
 
 /// Describes every object (parallel) and builds the training set. Classes are ordered none,
 /// pole, tree first (those present), then the others alphabetically.
