@@ -332,6 +332,8 @@ detect:
   filter_max_hidden_base_gap: 2.5
   # forest decisions below this score become none [0-1]
   min_score: 0.0
+  # weights of the forest's votes before its decision, entries class=weight (e.g. [pole=2]); unlisted classes weigh 1, scores stay unweighted vote fractions
+  vote_weights: []
   # forest decisions the pole rules (section rules) turn into pole: off, none (the forest rejects it) or any (also when it says another class) (one of: off, none, any)
   rule_poles: "off"
   # place landmarks on the centre of the circle their stem's points lie on at 0.8-2.2 m (and take its diameter) instead of the mean of their points

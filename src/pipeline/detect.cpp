@@ -5,8 +5,13 @@
 #include "landmarker/core/log.h"
 #include "landmarker/features/stem_circle.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <map>
 #include <optional>
 
 namespace landmarker {
@@ -28,6 +33,52 @@ std::optional<StemCircle> StemOf(const PointCloud& map, const Cluster& cluster, 
     return std::nullopt;
   }
   return stem;
+}
+
+// detect.vote_weights as class -> weight; each malformed entry adds a problem.
+std::map<std::string, double> ParseVoteWeights(const std::vector<std::string>& entries,
+                                               std::vector<std::string>* problems) {
+  std::map<std::string, double> weights;
+  for (const std::string& entry : entries) {
+    const auto eq = entry.find('=');
+    const std::string name = eq == std::string::npos ? "" : entry.substr(0, eq);
+    double weight = 0.0;
+    bool ok = !name.empty();
+    if (ok) {
+      const std::string number = entry.substr(eq + 1);
+      char* end = nullptr;
+      weight = std::strtod(number.c_str(), &end);
+      ok = !number.empty() && end == number.c_str() + number.size() && std::isfinite(weight) &&
+           weight > 0.0 && weight <= 1000.0;
+    }
+    if (!ok) {
+      if (problems) {
+        problems->push_back(fmt::format(
+            "vote_weights: '{}' is not class=weight with a weight in (0, 1000]", entry));
+      }
+      continue;
+    }
+    if (!weights.emplace(name, weight).second && problems) {
+      problems->push_back(fmt::format("vote_weights: class '{}' is given twice", name));
+    }
+  }
+  return weights;
+}
+
+// The model class with the largest weighted vote (the first on a tie, as the forest's own
+// majority), or -1 when no weight differs from 1 and the forest's decision stands.
+int WeightedClass(const std::vector<double>& votes, const std::vector<double>& weights) {
+  if (std::all_of(weights.begin(), weights.end(), [](double w) { return w == 1.0; })) return -1;
+  int best = -1;
+  double best_vote = -1.0;
+  for (std::size_t c = 0; c < votes.size(); ++c) {
+    const double v = votes[c] * weights[c];
+    if (v > best_vote) {
+      best_vote = v;
+      best = static_cast<int>(c);
+    }
+  }
+  return best;
 }
 
 bool PassesForestFilter(const ClusterGeometry& g, const DetectOptions& o) {
@@ -85,13 +136,26 @@ void DecideByForest(const PointCloud& map, const DetectionOptions& options,
   }
   LogInfo("forest: {} of {} clusters pass the filter", candidates.size(),
           result.segmentation.clusters.size());
+  std::vector<double> weights(result.model_classes.size(), 1.0);
+  for (const auto& [name, weight] : ParseVoteWeights(options.detect.vote_weights, nullptr)) {
+    const auto c = std::find(result.model_classes.begin(), result.model_classes.end(), name);
+    if (c == result.model_classes.end()) {
+      throw ConfigError(fmt::format("detect.vote_weights: the model has no class '{}' (its classes: {})",
+                                    name, fmt::join(result.model_classes, ", ")));
+    }
+    weights[static_cast<std::size_t>(c - result.model_classes.begin())] = weight;
+  }
   const std::vector<ClassScores> scores = ClassifyObjects(model, objects);
   for (std::size_t k = 0; k < candidates.size(); ++k) {
     ClusterDecision& d = result.decisions[candidates[k]];
     d.per_class = scores[k].per_class;
     d.score = scores[k].score;
-    const auto it = std::find(result.class_names.begin(), result.class_names.end(),
-                              scores[k].class_name);
+    std::string decided = scores[k].class_name;
+    if (const int w = WeightedClass(d.per_class, weights); w >= 0) {
+      decided = result.model_classes[static_cast<std::size_t>(w)];
+      d.score = d.per_class[static_cast<std::size_t>(w)];
+    }
+    const auto it = std::find(result.class_names.begin(), result.class_names.end(), decided);
     if (it != result.class_names.end() && d.score >= options.detect.min_score) {
       d.class_name = *it;
       d.class_index = static_cast<int>(it - result.class_names.begin());
@@ -140,6 +204,9 @@ std::vector<std::string> DetectionOptions::Check() {
   add("geometry", CheckFields(segmentation.geometry));
   add("rules", CheckFields(rules));
   add("detect", CheckFields(detect));
+  std::vector<std::string> weight_problems;
+  ParseVoteWeights(detect.vote_weights, &weight_problems);
+  add("detect", weight_problems);
   return problems;
 }
 

@@ -13,7 +13,11 @@
 namespace landmarker {
 
 std::string ClusterCsv(const DetectionResult& result) {
-  std::string text = fmt::format("{}\n", fmt::join(kClusterCsvColumns, ","));
+  // The forest's vote fraction per model class, after the fixed columns: how sure it was of
+  // each class (empty for clusters it did not see).
+  std::string text = fmt::format("{}", fmt::join(kClusterCsvColumns, ","));
+  for (const std::string& name : result.model_classes) text += ",vote_" + name;
+  text += "\n";
   for (std::size_t c = 0; c < result.decisions.size(); ++c) {
     const ClusterDecision& d = result.decisions[c];
     const ClusterGeometry& g = result.segmentation.clusters[c].geometry;
@@ -25,12 +29,16 @@ std::string ClusterCsv(const DetectionResult& result) {
                          : (result.method == "rules" ? "rejected" : "classified");
     text += fmt::format(
         "{},{},{:.3f},{},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},"
-        "{:.2f},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{},{},{},{}\n",
+        "{:.2f},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{},{},{},{}",
         d.cluster_id, d.class_name, d.score, g.num_points, g.centroid.x(), g.centroid.y(),
         g.centroid.z(), g.height, g.diameter, g.extent_x, g.extent_y, g.extent_z, g.xy_extent,
         g.verticality(), g.tilt_deg, linearity, g.base.x(), g.base.y(), g.base.z(), g.base_gap,
         g.ground_found ? 1 : 0, g.foot_occluded ? 1 : 0,
         std::isfinite(g.clutter) ? fmt::format("{:.3f}", g.clutter) : std::string(), status);
+    for (std::size_t k = 0; k < result.model_classes.size(); ++k) {
+      text += k < d.per_class.size() ? fmt::format(",{:.3f}", d.per_class[k]) : std::string(",");
+    }
+    text += "\n";
   }
   return text;
 }

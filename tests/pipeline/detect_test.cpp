@@ -272,6 +272,43 @@ TEST(Detect, OptionCheckFindsCrossFieldProblems) {
   EXPECT_THAT(problems, ::testing::Contains(::testing::HasSubstr("clustering.max_points")));
 }
 
+TEST(DetectOutputs, ClustersCsvEndsWithTheForestsVotesPerClass) {
+  const PointCloud map = StreetScene();
+  const ForestModel tree = ForestThatAlwaysSays(2);
+  const DetectionResult result = DetectLandmarks(map, RulePoles("off"), &tree);
+  const std::string csv = ClusterCsv(result);
+  std::stringstream lines(csv);
+  std::string header;
+  std::getline(lines, header);
+  std::string fixed;
+  for (const auto& c : kClusterCsvColumns) fixed += (fixed.empty() ? "" : ",") + c;
+  EXPECT_EQ(header, fixed + ",vote_none,vote_pole,vote_tree");
+  std::size_t rows = 0, voted = 0;
+  for (std::string line; std::getline(lines, line); ++rows) {
+    std::vector<std::string> cells;
+    std::stringstream s(line);
+    for (std::string cell; std::getline(s, cell, ',');) cells.push_back(cell);
+    if (line.back() == ',') cells.emplace_back();  // an empty last cell
+    ASSERT_EQ(cells.size(), kClusterCsvColumns.size() + 3) << line;
+    const ClusterDecision& d = result.decisions[rows];
+    if (d.per_class.empty()) {  // filtered: the forest never saw it
+      EXPECT_EQ(cells[cells.size() - 3] + cells[cells.size() - 2] + cells.back(), "") << line;
+      continue;
+    }
+    ++voted;
+    double sum = 0.0;
+    for (std::size_t k = 0; k < 3; ++k) {
+      const double vote = std::stod(cells[kClusterCsvColumns.size() + k]);
+      EXPECT_NEAR(vote, d.per_class[k], 5e-4);
+      sum += vote;
+    }
+    EXPECT_NEAR(sum, 1.0, 2e-3);
+    EXPECT_GT(std::stod(cells.back()), 0.5) << "the forest says tree";
+  }
+  EXPECT_EQ(rows, result.decisions.size());
+  EXPECT_GE(voted, 2u);
+}
+
 TEST(DetectOutputs, FilesAgreeWithTheResult) {
   PointCloud map = StreetScene();
   map.origin = {1000.0, 2000.0, 100.0};

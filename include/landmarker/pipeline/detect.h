@@ -35,6 +35,11 @@ struct DetectOptions {
   double filter_max_hidden_base_gap = 2.5;
   /// A forest decision below this score becomes "none" [0-1].
   double min_score = 0.0;
+  /// Weights of the forest's votes before its decision, entries "class=weight" (e.g. "pole=2":
+  /// a cluster is a pole when twice its pole votes beat every other class's votes). Classes
+  /// not listed weigh 1; the score stays the class's unweighted vote fraction. A prior shift
+  /// for data unlike the training data; empty = the forest's majority.
+  std::vector<std::string> vote_weights;
   /// Which forest decisions the pole rules (the `rules` section) may turn into "pole": "off",
   /// "none" (a candidate the forest rejects but the rules accept) or "any" (also one the
   /// forest calls another class). Needs a model with a "pole" class.
@@ -78,6 +83,9 @@ struct DetectOptions {
             Bounds{0.0, 100.0});
     v.Field("min_score", min_score, "forest decisions below this score become none [0-1]",
             kUnit);
+    v.Field("vote_weights", vote_weights,
+            "weights of the forest's votes before its decision, entries class=weight (e.g. "
+            "[pole=2]); unlisted classes weigh 1, scores stay unweighted vote fractions");
     v.Field("rule_poles", rule_poles,
             "forest decisions the pole rules (section rules) turn into pole: off, none (the "
             "forest rejects it) or any (also when it says another class)",

@@ -7,7 +7,8 @@
 //   clusters.pcd       every cluster's points: x y z + float fields cluster (id) and class
 //                      (index into the landmark classes, -1 for none / filtered)
 //   clusters.csv       one row per cluster, columns kClusterCsvColumns (first two fixed:
-//                      cluster_id,class, so a person can correct the class and train on it)
+//                      cluster_id,class, so a person can correct the class and train on it),
+//                      then vote_<class> per model class (forest; empty for filtered clusters)
 
 #include "landmarker/core/point_cloud.h"
 #include "landmarker/geo/geodetic.h"
