@@ -146,7 +146,7 @@ TEST(Detect, RulePolesTurnWhatTheForestRejectsIntoPoles) {
   EXPECT_TRUE(DecisionAt(r, -2, 1).by_rules);
   EXPECT_FALSE(DecisionAt(r, 2, -3).by_rules);  // the bollard fails the rules
   EXPECT_EQ(DecisionAt(r, 2, -3).class_name, "none");
-  EXPECT_THAT(ClusterCsv(r), ::testing::HasSubstr(",rule_pole\n"));
+  EXPECT_THAT(ClusterCsv(r), ::testing::HasSubstr(",rule_pole,"));
 }
 
 TEST(Detect, RulePolesOverrideOtherClassesOnlyInModeAny) {
@@ -239,7 +239,7 @@ TEST(Detect, APieceOfATrunkStandingInItsStemIsNoLandmarkOfItsOwn) {
     EXPECT_EQ(d.class_name, "pole");  // what the forest said stays in clusters.csv
   }
   EXPECT_EQ(pieces, 1);
-  EXPECT_THAT(ClusterCsv(one), ::testing::HasSubstr(",stem_piece\n"));
+  EXPECT_THAT(ClusterCsv(one), ::testing::HasSubstr(",stem_piece,"));
 }
 
 TEST(Detect, TwinPostsAreNotStemPieces) {
