@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <functional>
 #include <map>
 #include <optional>
 
@@ -66,19 +67,16 @@ std::map<std::string, double> ParseVoteWeights(const std::vector<std::string>& e
 }
 
 // The model class with the largest weighted vote (the first on a tie, as the forest's own
-// majority), or -1 when no weight differs from 1 and the forest's decision stands.
+// majority), or -1 when no weight differs from 1 and the forest's decision stands, or when
+// there are no votes (a cluster without a valid ESF).
 int WeightedClass(const std::vector<double>& votes, const std::vector<double>& weights) {
-  if (std::all_of(weights.begin(), weights.end(), [](double w) { return w == 1.0; })) return -1;
-  int best = -1;
-  double best_vote = -1.0;
-  for (std::size_t c = 0; c < votes.size(); ++c) {
-    const double v = votes[c] * weights[c];
-    if (v > best_vote) {
-      best_vote = v;
-      best = static_cast<int>(c);
-    }
+  if (votes.empty() ||
+      std::all_of(weights.begin(), weights.end(), [](double w) { return w == 1.0; })) {
+    return -1;
   }
-  return best;
+  std::vector<double> weighted(votes.size());
+  std::transform(votes.begin(), votes.end(), weights.begin(), weighted.begin(), std::multiplies<>());
+  return static_cast<int>(std::max_element(weighted.begin(), weighted.end()) - weighted.begin());
 }
 
 bool PassesForestFilter(const ClusterGeometry& g, const DetectOptions& o) {
