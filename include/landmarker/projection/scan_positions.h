@@ -6,11 +6,22 @@
 #include "landmarker/dataset/drive.h"
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include <filesystem>
+#include <optional>
 #include <vector>
 
 namespace landmarker {
+
+/// The LiDAR's pose (map local coordinates from the LiDAR's) at each of the drive's scans that
+/// `map` holds points of (map.source; all scans when the map has none), in scan order; scans
+/// without a pose are left out.
+std::vector<Eigen::Isometry3d> ScanPoses(const Drive& drive, const PointCloud& map);
+
+/// Per scan index (ScanFrame::index, the values of map.source), the LiDAR's pose at that scan
+/// in map local coordinates; empty for indices without a scan or a pose.
+std::vector<std::optional<Eigen::Isometry3d>> ScanPosesByIndex(const Drive& drive, const PointCloud& map);
 
 /// The LiDAR's position at each of the drive's scans that `map` holds points of (map.source; all
 /// of the drive's scans when the map has no source channel), in the map's local coordinates (the
