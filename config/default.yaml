@@ -478,6 +478,10 @@ projection:
   surface_noise_radius_m: 0.0
   # concave hull masks reach this share of the landmark's median gap between rows of points (the scan-line spacing) above each column's topmost point [-]
   top_extension: 0.5
+  # COCO top_seen: a landmark's top counts as seen when, from some scan, its highest point lay this far below the LiDAR's highest elevation (estimated from the map) [deg]
+  top_seen_margin_deg: 0.4
+  # top_seen: ... and this far short of the LiDAR's range [m]
+  top_seen_margin_range_m: 2.0
   # hull method: neighbourhood in which a landmark point is judged to lie on a thin part (branch, arm), drawn as segments instead of hulled; 0 = off [m]
   thin_part_radius_m: 0.3
   # thin part: largest spread of the neighbourhood across its main axis [m]

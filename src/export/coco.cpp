@@ -49,6 +49,7 @@ ordered_json AnnotationJson(const CocoAnnotation& a) {
   j["distance_m"] = a.distance_m;
   j["visible_fraction"] = a.visible_fraction;
   j["truncated"] = a.truncated;
+  if (a.top_seen) j["top_seen"] = *a.top_seen;
   return j;
 }
 
@@ -247,6 +248,7 @@ CocoDataset ParseCoco(const std::string& text, const std::string& source) {
     a.distance_m = GetOr<double>(j, "distance_m", 0.0);
     a.visible_fraction = GetOr<double>(j, "visible_fraction", 1.0);
     a.truncated = GetOr<bool>(j, "truncated", false);
+    if (j.contains("top_seen") && j.at("top_seen").is_boolean()) a.top_seen = j.at("top_seen").get<bool>();
     d.annotations.push_back(std::move(a));
   }
   return d;

@@ -14,6 +14,7 @@
 #include "landmarker/projection/landmark_points.h"
 #include "landmarker/projection/map_index.h"
 #include "landmarker/projection/scan_positions.h"
+#include "landmarker/projection/top_seen.h"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -119,11 +120,13 @@ RunResult RunDrive(const fs::path& input, const fs::path& output, const Config& 
   const PointCloud clusters = ClusterCloud(map, detected);
   if (projection.landmark_points == "auto") projection.landmark_points = "clusters";
   const MapIndex index = BuildMapIndex(map, projection);
-  const LandmarkScene scene =
+  LandmarkScene scene =
       BuildLandmarkScene(landmarks, map, index, &clusters, projection, ScanPositions(drive, map),
                          ScanPositionsByIndex(drive, map));
+  const std::optional<LidarReach> reach = MarkTopsSeen(scene, map, drive, TopSeenMarginOf(projection));
   result.seconds.emplace_back("label_setup", SecondsSince(stage_start));
   LabelRunSummary summary = LabelDrive(job, index, scene, output, projection, config.labels);
+  summary.lidar_reach = reach;
   summary.seconds.insert(summary.seconds.begin(), result.seconds.begin(), result.seconds.end());
   result.seconds = summary.seconds;
   result.frames_processed = summary.frames_processed();

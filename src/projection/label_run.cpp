@@ -203,6 +203,10 @@ LabelRunSummary LabelDrive(const LabelJob& job, const MapIndex& map, const Landm
   summary.skipped = job.skipped;
   summary.point_source = scene.source;
   summary.landmarks = static_cast<int>(scene.landmarks.size());
+  for (std::size_t k = 0; k < scene.landmarks.size(); ++k) {
+    const int seen = k < scene.top_seen.size() ? scene.top_seen[k] : -1;
+    ++(seen == 1 ? summary.tops_seen : seen == 0 ? summary.tops_unseen : summary.tops_unknown);
+  }
   summary.map_points = map.size();
   std::map<std::string, int> class_index;
   for (std::size_t i = 0; i < summary.class_names.size(); ++i) class_index[summary.class_names[i]] = static_cast<int>(i);
@@ -301,6 +305,10 @@ LabelRunSummary LabelDrive(const LabelJob& job, const MapIndex& map, const Landm
         a.distance_m = inst.distance_m;
         a.visible_fraction = inst.visible_fraction;
         a.truncated = inst.truncated;
+        if (static_cast<std::size_t>(inst.landmark_index) < scene.top_seen.size() &&
+            scene.top_seen[static_cast<std::size_t>(inst.landmark_index)] >= 0) {
+          a.top_seen = scene.top_seen[static_cast<std::size_t>(inst.landmark_index)] == 1;
+        }
         coco.annotations.push_back(std::move(a));
         ++cs.annotations;
         ++cs.per_class[static_cast<std::size_t>(cls)];
@@ -370,6 +378,13 @@ std::string RunSummaryJson(const LabelRunSummary& s) {
   j["classes"] = s.class_names;
   j["landmarks"] = s.landmarks;
   j["landmark_points"] = s.point_source;
+  j["landmark_tops"] = {{"seen", s.tops_seen}, {"unseen", s.tops_unseen}, {"unknown", s.tops_unknown}};
+  if (s.lidar_reach) {
+    j["lidar_reach"] = {{"up_deg", std::round(s.lidar_reach->up_rad * 180.0 / M_PI * 1000.0) / 1000.0},
+                        {"range_m", std::round(s.lidar_reach->range_m * 1000.0) / 1000.0}};
+  } else {
+    j["lidar_reach"] = nullptr;
+  }
   j["map_points"] = s.map_points;
   nlohmann::ordered_json cameras = nlohmann::ordered_json::array();
   for (const auto& c : s.cameras) {

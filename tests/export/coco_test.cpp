@@ -4,6 +4,7 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 namespace landmarker {
 namespace {
@@ -47,6 +48,25 @@ TEST(Coco, RleDatasetRoundTrips) {
   EXPECT_THAT(json, ::testing::HasSubstr("\"counts\""));
   const CocoDataset back = ParseCoco(json, "mem");
   EXPECT_EQ(AnnotationMask(back.annotations[0], 20, 10), AnnotationMask(d.annotations[0], 20, 10));
+}
+
+TEST(Coco, TopSeenIsWrittenOnlyWhenKnownAndReadBack) {
+  CocoDataset d = SmallDataset(MaskFormat::kPolygon);
+  d.annotations.push_back(d.annotations[0]);
+  d.annotations.push_back(d.annotations[0]);
+  d.annotations[1].id = 2;
+  d.annotations[1].top_seen = false;
+  d.annotations[2].id = 3;
+  d.annotations[2].top_seen = true;
+  const std::string json = CocoToJson(d);
+  const CocoDataset back = ParseCoco(json, "mem");
+  ASSERT_EQ(back.annotations.size(), 3u);
+  EXPECT_FALSE(back.annotations[0].top_seen.has_value());
+  EXPECT_EQ(back.annotations[1].top_seen, std::optional<bool>(false));
+  EXPECT_EQ(back.annotations[2].top_seen, std::optional<bool>(true));
+  const auto parsed = nlohmann::json::parse(json);
+  EXPECT_FALSE(parsed["annotations"][0].contains("top_seen"));
+  EXPECT_EQ(parsed["annotations"][1]["top_seen"], false);
 }
 
 TEST(Coco, InfoAndLicensesAreAlwaysWritten) {

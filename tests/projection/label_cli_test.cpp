@@ -96,6 +96,34 @@ TEST_F(LabelCli, ImageWithoutPoseIsSkippedAndListed) {
   for (const auto& im : coco["images"]) EXPECT_NE(im["frame"], 1);
 }
 
+// The simulated HDL-64E's top line is at +2.0 deg and build-map keeps 50 m: the reach estimated
+// from the map. A landmark 6 m or more tall reaches at least 4.3 m above the LiDAR (1.73 m up),
+// which needs 4.9 deg at 50 m: its top cannot have been seen.
+TEST_F(LabelCli, AnnotationsSayWhetherTheLidarSawTheLandmarksTop) {
+  const fs::path out = dir_ / "labels";
+  const auto r = Label(Sim().drive, Sim().ground_truth / "landmarks.json", out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto summary = nlohmann::json::parse(std::ifstream(out / "run_summary.json"));
+  ASSERT_TRUE(summary["lidar_reach"].is_object()) << summary.dump();
+  EXPECT_NEAR(summary["lidar_reach"]["up_deg"].get<double>(), 2.0, 0.15);
+  EXPECT_GT(summary["lidar_reach"]["range_m"].get<double>(), 45.0);
+  EXPECT_LE(summary["lidar_reach"]["range_m"].get<double>(), 50.0);
+  // unknown: the landmarks the three scans hold no point of (they get no annotation either)
+  EXPECT_LT(summary["landmark_tops"]["unknown"].get<int>(), summary["landmarks"].get<int>());
+  std::map<int, double> true_height;
+  const auto truth = nlohmann::json::parse(std::ifstream(Sim().ground_truth / "landmarks.json"));
+  for (const auto& l : truth["landmarks"]) true_height[l["id"].get<int>()] = l["height"].get<double>();
+  const auto coco = nlohmann::json::parse(std::ifstream(out / "coco" / "image_02.json"));
+  int tall = 0;
+  for (const auto& a : coco["annotations"]) {
+    ASSERT_TRUE(a.contains("top_seen")) << a.dump();
+    if (true_height.at(a["landmark_id"].get<int>()) < 6.0) continue;
+    ++tall;
+    EXPECT_FALSE(a["top_seen"].get<bool>()) << a["landmark_id"];
+  }
+  EXPECT_GT(tall, 0);
+}
+
 TEST_F(LabelCli, FrameSelectionKeepsTheMapFrame) {
   // The drive's own ENU frame starts at its first selected fix; labelling frames 1-2 must still
   // place the landmarks where labelling all frames does (the poses follow the map's origin).

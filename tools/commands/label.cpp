@@ -13,6 +13,7 @@
 #include "landmarker/projection/landmark_points.h"
 #include "landmarker/projection/map_index.h"
 #include "landmarker/projection/scan_positions.h"
+#include "landmarker/projection/top_seen.h"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -135,9 +136,10 @@ int RunLabel(Invocation& invocation) {
     whole = OpenWholeDrive(input, drive, config.dataset, config.poses);
   }
   const Drive& scanned = whole ? *whole : drive;
-  const LandmarkScene scene =
+  LandmarkScene scene =
       BuildLandmarkScene(landmarks, map, index, clusters ? &*clusters : nullptr, config.projection,
                          ScanPositions(scanned, map), ScanPositionsByIndex(scanned, map));
+  const std::optional<LidarReach> reach = MarkTopsSeen(scene, map, scanned, TopSeenMarginOf(config.projection));
   seconds.emplace_back("landmark_points", SecondsSince(start));
   LogInfo("map index: {} points in {} cells, median footprint {:.3f} m; {} landmarks ({} points)",
           index.size(), index.cells.size(), index.median_footprint, scene.landmarks.size(), scene.source);
@@ -148,6 +150,7 @@ int RunLabel(Invocation& invocation) {
   }
   LabelRunSummary summary = LabelDrive(job, index, scene, output, config.projection, config.labels);
   summary.seconds.insert(summary.seconds.begin(), seconds.begin(), seconds.end());
+  summary.lidar_reach = reach;
   WriteRunSummary(output, summary);
   WriteEffectiveConfig(config, output);
   for (const auto& line : SummarizeSkipped(summary.skipped)) LogInfo("skipped: {}", line);

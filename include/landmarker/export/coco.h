@@ -48,6 +48,9 @@ struct CocoAnnotation {
   double distance_m = 0.0;
   double visible_fraction = 1.0;
   bool truncated = false;
+  /// Whether the LiDAR saw the landmark's top (else the mask ends where the scans stopped and
+  /// the object goes on above it); written only when known.
+  std::optional<bool> top_seen;
 };
 
 struct CocoDataset {

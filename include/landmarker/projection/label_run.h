@@ -16,6 +16,7 @@
 #include "landmarker/dataset/drive.h"
 #include "landmarker/projection/frame_labeller.h"
 #include "landmarker/projection/label_options.h"
+#include "landmarker/projection/top_seen.h"
 
 #include <Eigen/Geometry>
 
@@ -80,6 +81,10 @@ struct LabelRunSummary {
   FrameDrops drops;                  ///< summed over frames
   std::string point_source;          ///< LandmarkScene::source
   int landmarks = 0;
+  /// Landmarks whose top the LiDAR saw / did not see / unknown (LandmarkScene::top_seen).
+  int tops_seen = 0, tops_unseen = 0, tops_unknown = 0;
+  /// The LiDAR's reach MarkTopsSeen estimated (set by the caller); nullopt: unknown.
+  std::optional<LidarReach> lidar_reach;
   std::size_t map_points = 0;
   /// Seconds per stage, in order; the labelling stages are filled by LabelDrive, callers may
   /// put their own (map loading, index) in front.

@@ -19,6 +19,7 @@
 
 #include <Eigen/Core>
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,9 @@ struct LandmarkScene {
   std::vector<LandmarkCloud> clouds;    ///< parallel to landmarks
   std::string source;                   ///< the rule used for most landmarks
   int fallbacks = 0;                    ///< landmarks that fell back to the cylinder rule
+  /// Per landmark: 1 the LiDAR saw its top, 0 its top was out of the LiDAR's view, -1 unknown
+  /// (set by MarkTopsSeen, top_seen.h; empty until then = unknown).
+  std::vector<std::int8_t> top_seen;
 };
 
 /// Gathers the landmark points. `clusters` may be null (no clusters.pcd). `scan_positions`:

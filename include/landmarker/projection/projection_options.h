@@ -91,6 +91,15 @@ struct ProjectionOptions {
   /// 0.852 / 0.819 without it; 0.25-1.0 were within 0.01. Not below the lowest point: there
   /// the landmark meets the ground (0.25 there cost 0.02) [-].
   double top_extension = 0.5;
+  /// COCO's top_seen: a landmark's top counts as seen when, from some scan of the drive, its
+  /// highest point lay this far below the LiDAR's highest elevation (estimated from the map)...
+  /// [deg]
+  double top_seen_margin_deg = 0.4;
+  /// ... and this far short of its range [m]. On the three simulated labelling drives (GT
+  /// landmarks) 0.4 deg / 2 m flag all 63 landmarks whose top the map lacks (true top more than
+  /// 0.3 m above the map's) and call 8 of the 13 others seen; the 5 missed are posts of 2.3-3.1 m
+  /// that the top line passed within 0.4 deg. 0.2 deg / 2 m: 61 of 63 and 8; 0.1 deg: 61 and 9.
+  double top_seen_margin_range_m = 2.0;
   /// Hull masks take only a landmark's body; points on thin tilted parts (branches, lamp arms)
   /// are drawn as segments between neighbours along their line, since a hull over them covers
   /// the background between branch and trunk. Neighbourhood (of the landmark's own points) in
@@ -239,6 +248,12 @@ struct ProjectionOptions {
             "concave hull masks reach this share of the landmark's median gap between rows of "
             "points (the scan-line spacing) above each column's topmost point [-]",
             Bounds{0.0, 5.0});
+    v.Field("top_seen_margin_deg", top_seen_margin_deg,
+            "COCO top_seen: a landmark's top counts as seen when, from some scan, its highest "
+            "point lay this far below the LiDAR's highest elevation (estimated from the map) [deg]",
+            Bounds{0.0, 10.0});
+    v.Field("top_seen_margin_range_m", top_seen_margin_range_m,
+            "top_seen: ... and this far short of the LiDAR's range [m]", Bounds{0.0, 100.0});
     v.Field("thin_part_radius_m", thin_part_radius_m,
             "hull method: neighbourhood in which a landmark point is judged to lie on a thin "
             "part (branch, arm), drawn as segments instead of hulled; 0 = off [m]",
