@@ -305,10 +305,8 @@ LabelRunSummary LabelDrive(const LabelJob& job, const MapIndex& map, const Landm
         a.distance_m = inst.distance_m;
         a.visible_fraction = inst.visible_fraction;
         a.truncated = inst.truncated;
-        if (static_cast<std::size_t>(inst.landmark_index) < scene.top_seen.size() &&
-            scene.top_seen[static_cast<std::size_t>(inst.landmark_index)] >= 0) {
-          a.top_seen = scene.top_seen[static_cast<std::size_t>(inst.landmark_index)] == 1;
-        }
+        const std::size_t k = static_cast<std::size_t>(inst.landmark_index);
+        if (k < scene.top_seen.size() && scene.top_seen[k] >= 0) a.top_seen = scene.top_seen[k] == 1;
         coco.annotations.push_back(std::move(a));
         ++cs.annotations;
         ++cs.per_class[static_cast<std::size_t>(cls)];

@@ -15,6 +15,9 @@ constexpr double kTailShare = 0.001;
 constexpr double kFarRange = 15.0;
 // Far points needed before only they count.
 constexpr std::size_t kMinFarPoints = 1000;
+// Points the quantiles are taken over at most (an even subsample of larger maps): a million
+// fixes the 99.9 % quantile to a few hundredths of a degree and keeps the memory small.
+constexpr std::size_t kMaxSamples = 1'000'000;
 
 double Quantile(std::vector<double>& values, double q) {
   const std::size_t k = static_cast<std::size_t>(q * static_cast<double>(values.size() - 1));
@@ -36,7 +39,8 @@ std::optional<LidarReach> EstimateLidarReach(const PointCloud& map,
     if (lidar_poses_by_index[s]) lidar_from_map[s] = lidar_poses_by_index[s]->inverse();
   }
   std::vector<double> near_elevations, far_elevations, ranges;
-  for (std::size_t i = 0; i < map.size(); ++i) {
+  const std::size_t stride = std::max<std::size_t>(1, (map.size() + kMaxSamples - 1) / kMaxSamples);
+  for (std::size_t i = 0; i < map.size(); i += stride) {
     const std::uint32_t s = map.source[i];
     if (s >= lidar_poses_by_index.size() || !lidar_poses_by_index[s]) continue;
     const Eigen::Vector3d p = lidar_from_map[s] * map.points[i].cast<double>();
