@@ -80,6 +80,8 @@ features:
   esf_samples: 20000
   # seed of the ESF triplet sampler
   esf_seed: 1
+  # widths of the vertical profile: rms = twice the RMS distance to a band's mean, median = twice the median distance to its median point (a fence piece or leaves against a post leave it alone). A model remembers the value it was trained with (one of: rms, median)
+  profile_width: "rms"
 
 # random forest training ('landmarker train'). More trees and depth fit better but
 # grow the model file (.yml.gz: about 1.1 KB per tree and 1000 samples); raise

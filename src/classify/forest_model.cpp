@@ -75,6 +75,7 @@ void Write(cv::FileStorage& fs, const ForestModel::Impl& m) {
   fs << "esf_samples" << m.feature_options.esf_samples;
   // FileStorage has no 64-bit integers: seeds are stored as decimal strings.
   fs << "esf_seed" << std::to_string(m.feature_options.esf_seed);
+  fs << "profile_width" << m.feature_options.profile_width;
   fs << "}";
   const ForestOptions& o = m.forest_options;
   fs << "forest_options" << "{";
@@ -153,6 +154,15 @@ ForestModel LoadForestModel(const fs::path& path) {
     m.feature_options.esf_samples = fo["esf_samples"].empty() ? m.feature_options.esf_samples
                                                                : static_cast<int>(fo["esf_samples"]);
     m.feature_options.esf_seed = ParseInt64(fo["esf_seed"], m.feature_options.esf_seed);
+    // Models from before the setting measured the profile by RMS.
+    if (!fo["profile_width"].empty()) {
+      m.feature_options.profile_width = static_cast<std::string>(fo["profile_width"]);
+      if (m.feature_options.profile_width != "rms" && m.feature_options.profile_width != "median") {
+        throw InputError(path.string(), fmt::format("feature_options.profile_width '{}' is neither "
+                                                    "rms nor median",
+                                                    m.feature_options.profile_width));
+      }
+    }
     const cv::FileNode oo = fs["forest_options"];
     if (!oo.empty()) {
       m.forest_options.trees = static_cast<int>(oo["trees"]);

@@ -77,7 +77,8 @@ std::vector<float> ComputeObjectFeatures(const PointCloud& object, const Feature
     f.push_back(static_cast<float>(v));
   }
 
-  const ShapeFeatures s = ComputeShapeFeatures(points);
+  const ShapeFeatures s = ComputeShapeFeatures(
+      points, options.profile_width == "median" ? ProfileWidth::kMedian : ProfileWidth::kRms);
   for (double v : {s.height, s.extent_major, s.extent_minor, s.verticality, s.log_points}) {
     f.push_back(static_cast<float>(v));
   }

@@ -8,33 +8,62 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace landmarker {
 namespace {
 
-// Running horizontal moments of a band of points.
-struct Band {
-  double n = 0.0;
-  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
-  double sum_sq = 0.0;  // sum of |xy|^2
+// The median (the mean of the middle two for an even count), so that flipping an axis flips
+// the result with it.
+double Median(std::vector<double>& values) {
+  const auto mid = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
+  std::nth_element(values.begin(), mid, values.end());
+  if (values.size() % 2 == 1) return *mid;
+  return 0.5 * (*mid + *std::max_element(values.begin(), mid));
+}
 
-  void Add(const Eigen::Vector2d& xy) {
-    n += 1.0;
-    sum += xy;
-    sum_sq += xy.squaredNorm();
+// The horizontal positions of a band of points, in the object's horizontal principal frame.
+struct Band {
+  std::vector<Eigen::Vector2d> xy;
+
+  double Count() const { return static_cast<double>(xy.size()); }
+
+  Eigen::Vector2d Centre(ProfileWidth width) const {
+    if (xy.empty()) return Eigen::Vector2d::Zero();
+    if (width == ProfileWidth::kRms) {
+      Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+      for (const auto& p : xy) sum += p;
+      return sum / Count();
+    }
+    std::vector<double> u, v;
+    u.reserve(xy.size());
+    v.reserve(xy.size());
+    for (const auto& p : xy) {
+      u.push_back(p.x());
+      v.push_back(p.y());
+    }
+    return {Median(u), Median(v)};
   }
-  Eigen::Vector2d Mean() const { return n > 0 ? Eigen::Vector2d(sum / n) : Eigen::Vector2d::Zero(); }
-  // 2 x RMS distance to the band's own centroid.
-  double Width() const {
-    if (n <= 0) return 0.0;
-    const double variance = sum_sq / n - Mean().squaredNorm();
-    return 2.0 * std::sqrt(std::max(variance, 0.0));
+
+  double Width(ProfileWidth width) const {
+    if (xy.empty()) return 0.0;
+    const Eigen::Vector2d centre = Centre(width);
+    if (width == ProfileWidth::kRms) {
+      double sum_sq = 0.0;
+      for (const auto& p : xy) sum_sq += (p - centre).squaredNorm();
+      return 2.0 * std::sqrt(sum_sq / Count());
+    }
+    std::vector<double> distance;
+    distance.reserve(xy.size());
+    for (const auto& p : xy) distance.push_back((p - centre).norm());
+    return 2.0 * Median(distance);
   }
 };
 
 }  // namespace
 
-ShapeFeatures ComputeShapeFeatures(const std::vector<Eigen::Vector3f>& points) {
+ShapeFeatures ComputeShapeFeatures(const std::vector<Eigen::Vector3f>& points,
+                                   ProfileWidth width) {
   ShapeFeatures f;
   if (points.empty()) return f;
   const double n = static_cast<double>(points.size());
@@ -82,28 +111,31 @@ ShapeFeatures ComputeShapeFeatures(const std::vector<Eigen::Vector3f>& points) {
 
   // Vertical profile: equal-height slices, and two bands anchored at the lowest point.
   std::array<Band, kProfileSlices> slices;
-  Band band_0_1, band_1_2;
+  Band band_0_1, band_1_2, all;
   for (const auto& p : points) {
     const Eigen::Vector3d q = p.cast<double>() - ref;
-    const Eigen::Vector2d xy = q.head<2>();
+    const Eigen::Vector2d d = q.head<2>() - xy_mean;
+    const Eigen::Vector2d xy(d.dot(major), d.dot(minor));
+    all.xy.push_back(xy);
     const double above = q.z() - z_min;
     int s = f.height > 0.0 ? static_cast<int>(above / f.height * kProfileSlices) : 0;
     s = std::clamp(s, 0, kProfileSlices - 1);
-    slices[static_cast<std::size_t>(s)].Add(xy);
+    slices[static_cast<std::size_t>(s)].xy.push_back(xy);
     if (above < 1.0) {
-      band_0_1.Add(xy);
+      band_0_1.xy.push_back(xy);
     } else if (above < 2.0) {
-      band_1_2.Add(xy);
+      band_1_2.xy.push_back(xy);
     }
   }
+  const Eigen::Vector2d centre = all.Centre(width);
   for (int s = 0; s < kProfileSlices; ++s) {
     const Band& b = slices[static_cast<std::size_t>(s)];
-    f.slice_width[static_cast<std::size_t>(s)] = b.Width();
-    f.slice_fraction[static_cast<std::size_t>(s)] = b.n / n;
-    if (b.n > 0) f.axis_wander = std::max(f.axis_wander, (b.Mean() - xy_mean).norm());
+    f.slice_width[static_cast<std::size_t>(s)] = b.Width(width);
+    f.slice_fraction[static_cast<std::size_t>(s)] = b.Count() / n;
+    if (b.Count() > 0) f.axis_wander = std::max(f.axis_wander, (b.Centre(width) - centre).norm());
   }
-  f.width_0_1m = band_0_1.Width();
-  f.width_1_2m = band_1_2.Width();
+  f.width_0_1m = band_0_1.Width(width);
+  f.width_1_2m = band_1_2.Width(width);
   const StemCircle stem = FitStemAtBreastHeight(points);
   if (stem.valid) {
     f.stem_diameter = stem.diameter;

@@ -219,6 +219,47 @@ TEST_F(SyntheticForest, ModelOfAnotherFeatureLayoutIsRefusedNamingTheFile) {
   }
 }
 
+TEST_F(SyntheticForest, AModelDescribesObjectsWithTheProfileWidthItWasTrainedWith) {
+  FeatureOptions median = FastFeatures();
+  median.profile_width = "median";
+  const ForestModel model = TrainForest(BuildTrainingSet(*objects_, median), median, SmallForest());
+  const auto dir = test::ScratchDir();
+  SaveForestModel(model, dir / "median.yml");
+  const ForestModel loaded = LoadForestModel(dir / "median.yml");
+  EXPECT_EQ(loaded.feature_options().profile_width, "median");
+  // A post with a fence piece beside its lower half: its two feature rows differ, and the
+  // loaded model scores it as the median features say, not the RMS ones.
+  PointCloud post = test::Cylinder(0.06, 3.0, 600, 31);
+  for (int i = 0; i < 150; ++i) {
+    post.points.emplace_back(0.3f + 0.002f * static_cast<float>(i % 100), 0.1f,
+                             0.01f * static_cast<float>(i % 120));
+  }
+  const std::vector<float> by_median = ComputeObjectFeatures(post, median);
+  const std::vector<float> by_rms = ComputeObjectFeatures(post, FastFeatures());
+  EXPECT_NE(by_median, by_rms);
+  EXPECT_EQ(ClassifyObjects(loaded, {post})[0].per_class,
+            ClassifyFeatures(loaded, by_median).per_class);
+
+  // Models written before the setting have no key: they measured by RMS.
+  std::string text = ReadFileToString(dir / "median.yml");
+  const auto pos = text.find("profile_width");
+  ASSERT_NE(pos, std::string::npos);
+  const auto line = text.rfind('\n', pos) + 1, end = text.find('\n', pos);
+  WriteFileAtomic(dir / "old.yml", text.substr(0, line) + text.substr(end + 1));
+  EXPECT_EQ(LoadForestModel(dir / "old.yml").feature_options().profile_width, "rms");
+  std::string bad = text;
+  bad.replace(pos, end - pos, "profile_width: mean");
+  WriteFileAtomic(dir / "bad.yml", bad);
+  try {
+    LoadForestModel(dir / "bad.yml");
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.exit_code(), 2);
+    EXPECT_THAT(e.what(), HasSubstr((dir / "bad.yml").string()));
+    EXPECT_THAT(e.what(), HasSubstr("profile_width 'mean'"));
+  }
+}
+
 TEST(ForestModelFile, BadFilesAreInputErrorsNamingTheFile) {
   const auto dir = test::ScratchDir();
   WriteFileAtomic(dir / "other.yml", "%YAML:1.0\n---\nsomething: 1\n");

@@ -19,12 +19,22 @@ struct FeatureOptions {
   /// reproducible per object and independent of thread count).
   std::int64_t esf_seed = 1;
 
+  /// How the vertical profile's widths (slice_width_*, width_0_1m, width_1_2m) and axis_wander
+  /// are measured: "rms" (twice the RMS distance to a band's mean; the shipped model) or
+  /// "median" (twice the median distance to its median point: clutter against a post leaves it
+  /// alone). See ProfileWidth in shape_features.h.
+  std::string profile_width = "rms";
   void Visit(FieldVisitor& v) {
     v.Field("esf_samples", esf_samples,
             "ESF random point triplets per object [count]; 20000 as in the paper, fewer is faster "
             "and noisier. A model remembers the value it was trained with and uses it",
             Bounds{100, 1e6});
     v.Field("esf_seed", esf_seed, "seed of the ESF triplet sampler", Bounds{0, 9.2e18});
+    v.Field("profile_width", profile_width,
+            "widths of the vertical profile: rms = twice the RMS distance to a band's mean, "
+            "median = twice the median distance to its median point (a fence piece or leaves "
+            "against a post leave it alone). A model remembers the value it was trained with",
+            {"rms", "median"});
   }
 };
 

@@ -21,10 +21,11 @@ struct ShapeFeatures {
   double extent_minor = 0.0;  ///< xy extent across it [m]
   double verticality = 0.0;   ///< angle between the principal 3D axis and z [deg], 0 = vertical
   double log_points = 0.0;    ///< log10 of the point count
-  /// Per slice (bottom first): twice the RMS horizontal distance to the slice centroid [m].
+  /// Per slice (bottom first): its width (see ProfileWidth) [m].
   std::array<double, kProfileSlices> slice_width{};
   std::array<double, kProfileSlices> slice_fraction{};  ///< share of the points per slice
-  double axis_wander = 0.0;   ///< largest horizontal offset of a slice centroid from the centroid [m]
+  /// Largest horizontal offset of a slice's centre from the object's (see ProfileWidth) [m].
+  double axis_wander = 0.0;
   double width_0_1m = 0.0;    ///< width (as slice_width) of the points 0-1 m above the lowest [m]
   double width_1_2m = 0.0;    ///< same for 1-2 m above the lowest point [m]
   /// Diameter of the circle fitted to the points 0.8-2.2 m above the lowest (the stem at
@@ -35,7 +36,19 @@ struct ShapeFeatures {
 };
 
 
+/// How the vertical profile measures the width and the centre of a band of points.
+enum class ProfileWidth {
+  /// Twice the RMS horizontal distance to the band's mean; the centre is the mean.
+  kRms,
+  /// Twice the median horizontal distance to the band's median point (coordinate-wise, in the
+  /// object's horizontal principal axes, so turning the object changes nothing). A minority of
+  /// clutter in a post's cluster (a fence piece, leaves, kerb points) leaves it alone, where it
+  /// doubles the RMS width.
+  kMedian,
+};
+
 /// Computes the features; an empty input gives all zeros.
-ShapeFeatures ComputeShapeFeatures(const std::vector<Eigen::Vector3f>& points);
+ShapeFeatures ComputeShapeFeatures(const std::vector<Eigen::Vector3f>& points,
+                                   ProfileWidth width = ProfileWidth::kRms);
 
 }  // namespace landmarker
