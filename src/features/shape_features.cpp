@@ -45,9 +45,12 @@ struct Band {
     return {Median(u), Median(v)};
   }
 
-  double Width(ProfileWidth width) const {
+  double Width(ProfileWidth width) const { return Width(width, Centre(width)); }
+
+  // The width about `centre`, which must be Centre(width) (passed in where the caller needs it
+  // too: in median mode it takes a sort per coordinate).
+  double Width(ProfileWidth width, const Eigen::Vector2d& centre) const {
     if (xy.empty()) return 0.0;
-    const Eigen::Vector2d centre = Centre(width);
     if (width == ProfileWidth::kRms) {
       double sum_sq = 0.0;
       for (const auto& p : xy) sum_sq += (p - centre).squaredNorm();
@@ -130,9 +133,10 @@ ShapeFeatures ComputeShapeFeatures(const std::vector<Eigen::Vector3f>& points,
   const Eigen::Vector2d centre = all.Centre(width);
   for (int s = 0; s < kProfileSlices; ++s) {
     const Band& b = slices[static_cast<std::size_t>(s)];
-    f.slice_width[static_cast<std::size_t>(s)] = b.Width(width);
+    const Eigen::Vector2d slice_centre = b.Centre(width);
+    f.slice_width[static_cast<std::size_t>(s)] = b.Width(width, slice_centre);
     f.slice_fraction[static_cast<std::size_t>(s)] = b.Count() / n;
-    if (b.Count() > 0) f.axis_wander = std::max(f.axis_wander, (b.Centre(width) - centre).norm());
+    if (b.Count() > 0) f.axis_wander = std::max(f.axis_wander, (slice_centre - centre).norm());
   }
   f.width_0_1m = band_0_1.Width(width);
   f.width_1_2m = band_1_2.Width(width);
