@@ -53,7 +53,7 @@ buildings:
   # largest step between facade segments (recesses) [m]
   recess_depth: 0.9
 
-# parked cars, bushes and fences
+# parked cars, bushes, fences and people
 clutter:
   # parked cars along both kerbs
   cars: 26
@@ -65,6 +65,8 @@ clutter:
   foot_weeds: 0.6
   # chance that a litter bin hangs on a pole, or a bicycle or low bush stands against it
   pole_clutter: 0.0
+  # people standing or walking on the sidewalks
+  pedestrians: 0
 
 # pole-like landmarks by kind (ground truth class 'pole')
 poles:

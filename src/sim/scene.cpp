@@ -164,6 +164,7 @@ SimScene GenerateScene(const SceneOptions& options, std::uint64_t seed) {
   AddBushes(builder);
   AddFootWeeds(builder);
   AddPoleClutter(builder);
+  AddPedestrians(builder);
 
   // Number the landmarks along the street (stable for ties) and finish their geometry facts.
   std::vector<SimLandmark>& landmarks = scene.landmarks;

@@ -115,5 +115,6 @@ void AddCars(SceneBuilder& builder);
 void AddBushes(SceneBuilder& builder);
 void AddFootWeeds(SceneBuilder& builder);
 void AddPoleClutter(SceneBuilder& builder);
+void AddPedestrians(SceneBuilder& builder);
 
 }  // namespace landmarker::sim

@@ -377,5 +377,62 @@ TEST(SimScene, PoleClutterPutsOneBinBicycleOrBushInEachPolesLowerMetre) {
   EXPECT_GT(frames, 3);
 }
 
+// Street coordinates (s, d) of a point: the nearest of centreline samples every 5 cm.
+Eigen::Vector2d StreetCoordinates(const StreetGeometry& street, const Eigen::Vector2d& xy) {
+  double best = 1e9, best_s = 0.0;
+  for (double s = 0.0; s <= street.length(); s += 0.05) {
+    const double d = (xy - street.Centre(s)).norm();
+    if (d < best) best = d, best_s = s;
+  }
+  return {best_s, (xy - street.Centre(best_s)).dot(street.Left(best_s))};
+}
+
+TEST(SimScene, PedestriansStandOnTheSidewalksAndMoveNothingElse) {
+  SceneOptions options;
+  options.clutter.pedestrians = 12;
+  const SimScene scene = GenerateScene(options, 5);
+  const SimScene bare = GenerateScene(SceneOptions{}, 5);
+  // People are drawn last and apart from the layout: the scene without them is a prefix.
+  ASSERT_EQ(bare.landmarks.size(), scene.landmarks.size());
+  for (std::size_t i = 0; i < bare.landmarks.size(); ++i) {
+    EXPECT_EQ(bare.landmarks[i].base, scene.landmarks[i].base);
+  }
+  ASSERT_GT(scene.shapes.size(), bare.shapes.size());
+  for (std::size_t i = 0; i < bare.shapes.size(); ++i) {
+    EXPECT_EQ(bare.shapes[i].p0, scene.shapes[i].p0) << "shape " << i;
+  }
+  // Each person: two legs, a torso, two arms, a head (an ellipsoid of its own surface), maybe a
+  // bag; all of class person, of no landmark, on the sidewalk and at most 1.95 m tall.
+  const StreetGeometry& street = scene.street;
+  std::map<int, int> shapes_of_surface;
+  for (std::size_t i = bare.shapes.size(); i < scene.shapes.size(); ++i) {
+    ++shapes_of_surface[scene.shapes[i].surface];
+  }
+  int heads = 0;
+  for (std::size_t i = bare.shapes.size(); i < scene.shapes.size(); ++i) {
+    const Shape& shape = scene.shapes[i];
+    const Surface& surface = scene.SurfaceOf(static_cast<int>(i));
+    EXPECT_EQ(surface.landmark, 0);
+    EXPECT_EQ(surface.semantic, semantic::kPerson);
+    const Eigen::Vector2d sd = StreetCoordinates(street, shape.p0.head<2>());
+    EXPECT_GT(std::abs(sd.y()), street.road_half_width() + 0.2) << "shape " << i;
+    EXPECT_LT(std::abs(sd.y()), street.sidewalk_outer()) << "shape " << i;
+    // Ellipsoids and boxes: centre p0, half extents along the rotated axes; cylinders: p0 to p1.
+    const bool round = shape.type == ShapeType::kEllipsoid;
+    const bool centred = round || shape.type == ShapeType::kBox;
+    const double reach_z = shape.rotation.row(2).cwiseAbs().dot(shape.extent);
+    const double top = centred ? shape.p0.z() + reach_z : std::max(shape.p0.z(), shape.p1.z());
+    const double bottom = centred ? shape.p0.z() - reach_z : std::min(shape.p0.z(), shape.p1.z());
+    const double ground = street.Point(sd.x(), sd.y()).z();
+    EXPECT_LT(top, ground + 1.95 + 0.05) << "shape " << i;
+    EXPECT_GT(bottom, ground - 0.05) << "shape " << i;
+    if (round && shapes_of_surface[shape.surface] == 1) ++heads;
+  }
+  EXPECT_EQ(heads, 12);
+  const std::size_t added = scene.shapes.size() - bare.shapes.size();
+  EXPECT_GE(added, 6u * 12u);
+  EXPECT_LE(added, 7u * 12u);
+}
+
 }  // namespace
 }  // namespace landmarker::sim

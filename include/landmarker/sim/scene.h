@@ -22,6 +22,7 @@ namespace landmarker::sim {
 /// SemanticKITTI class ids used in the per-point labels (low 16 bits).
 namespace semantic {
 inline constexpr std::uint16_t kCar = 10;
+inline constexpr std::uint16_t kPerson = 30;
 inline constexpr std::uint16_t kRoad = 40;
 inline constexpr std::uint16_t kSidewalk = 48;
 inline constexpr std::uint16_t kBuilding = 50;

@@ -90,6 +90,10 @@ struct ClutterOptions {
   /// (what widens real poles' lower metre); 0 in both shipped streets (the README's "Poles with
   /// clutter": training with it did not help the shipped model).
   double pole_clutter = 0.0;
+  /// People standing or walking on the sidewalks (legs, torso, arms, head; some with a bag):
+  /// real scans hold them, and a forest that never saw one calls a person a tree. 0 in both
+  /// shipped streets (the README's "Pedestrians").
+  int pedestrians = 0;
 
   void Visit(FieldVisitor& v) {
     v.Field("cars", cars, "parked cars along both kerbs", Bounds{0, 1000});
@@ -101,6 +105,8 @@ struct ClutterOptions {
     v.Field("pole_clutter", pole_clutter,
             "chance that a litter bin hangs on a pole, or a bicycle or low bush stands against it",
             kUnit);
+    v.Field("pedestrians", pedestrians, "people standing or walking on the sidewalks",
+            Bounds{0, 1000});
   }
 };
 
@@ -199,7 +205,7 @@ struct SceneOptions {
               [&](FieldVisitor& s) { street.Visit(s); });
     v.Section("buildings", "buildings lining both sides (facades with recesses and windows)",
               [&](FieldVisitor& s) { buildings.Visit(s); });
-    v.Section("clutter", "parked cars, bushes and fences",
+    v.Section("clutter", "parked cars, bushes, fences and people",
               [&](FieldVisitor& s) { clutter.Visit(s); });
     v.Section("poles", "pole-like landmarks by kind (ground truth class 'pole')",
               [&](FieldVisitor& s) { poles.Visit(s); });
