@@ -314,12 +314,9 @@ TEST(SimScene, FootWeedsGrowAtTheChosenShareOfLandmarks) {
   EXPECT_LT(with, static_cast<int>(shipped.landmarks.size()));
 }
 
-TEST(SimScene, PoleClutterPutsOneBinBicycleOrBushInEachPolesLowerMetre) {
-  SceneOptions options;
-  options.clutter.pole_clutter = 1.0;
-  const SimScene scene = GenerateScene(options, 3);
-  const SimScene bare = GenerateScene(SceneOptions{}, 3);
-  // Clutter is drawn last and apart from the layout: the bare scene is a prefix of this one.
+// `scene` is `bare` with shapes added after all of bare's: the same landmarks at the same
+// places, bare's shapes unchanged and in order.
+void ExpectPrefixWithMoreShapes(const SimScene& bare, const SimScene& scene) {
   ASSERT_EQ(bare.landmarks.size(), scene.landmarks.size());
   for (std::size_t i = 0; i < bare.landmarks.size(); ++i) {
     EXPECT_EQ(bare.landmarks[i].base, scene.landmarks[i].base);
@@ -328,6 +325,16 @@ TEST(SimScene, PoleClutterPutsOneBinBicycleOrBushInEachPolesLowerMetre) {
   for (std::size_t i = 0; i < bare.shapes.size(); ++i) {
     EXPECT_EQ(bare.shapes[i].p0, scene.shapes[i].p0) << "shape " << i;
   }
+}
+
+TEST(SimScene, PoleClutterPutsOneBinBicycleOrBushInEachPolesLowerMetre) {
+  SceneOptions options;
+  options.clutter.pole_clutter = 1.0;
+  const SimScene scene = GenerateScene(options, 3);
+  const SimScene bare = GenerateScene(SceneOptions{}, 3);
+  // Clutter is drawn last and apart from the layout: the bare scene is a prefix of this one.
+  ExpectPrefixWithMoreShapes(bare, scene);
+  if (HasFatalFailure()) return;
   std::vector<const SimLandmark*> poles;
   for (const SimLandmark& l : scene.landmarks) {
     if (l.class_name == "pole") poles.push_back(&l);
@@ -393,14 +400,8 @@ TEST(SimScene, PedestriansStandOnTheSidewalksAndMoveNothingElse) {
   const SimScene scene = GenerateScene(options, 5);
   const SimScene bare = GenerateScene(SceneOptions{}, 5);
   // People are drawn last and apart from the layout: the scene without them is a prefix.
-  ASSERT_EQ(bare.landmarks.size(), scene.landmarks.size());
-  for (std::size_t i = 0; i < bare.landmarks.size(); ++i) {
-    EXPECT_EQ(bare.landmarks[i].base, scene.landmarks[i].base);
-  }
-  ASSERT_GT(scene.shapes.size(), bare.shapes.size());
-  for (std::size_t i = 0; i < bare.shapes.size(); ++i) {
-    EXPECT_EQ(bare.shapes[i].p0, scene.shapes[i].p0) << "shape " << i;
-  }
+  ExpectPrefixWithMoreShapes(bare, scene);
+  if (HasFatalFailure()) return;
   // Each person: two legs, a torso, two arms, a head (an ellipsoid of its own surface), maybe a
   // bag; all of class person, of no landmark, on the sidewalk and at most 1.95 m tall.
   const StreetGeometry& street = scene.street;
