@@ -10,8 +10,9 @@
 namespace landmarker::sim {
 namespace {
 
-const Eigen::Vector3f kClothes[] = {{0.05f, 0.05f, 0.06f}, {0.12f, 0.16f, 0.32f}, {0.45f, 0.45f, 0.47f},
-                                    {0.55f, 0.12f, 0.10f}, {0.70f, 0.65f, 0.55f}, {0.15f, 0.25f, 0.15f}};
+const Eigen::Vector3f kClothes[] = {{0.05f, 0.05f, 0.06f}, {0.12f, 0.16f, 0.32f},
+                                    {0.45f, 0.45f, 0.47f}, {0.55f, 0.12f, 0.10f},
+                                    {0.70f, 0.65f, 0.55f}, {0.15f, 0.25f, 0.15f}};
 
 void BuildPerson(SceneBuilder& b, RandomStream& r, const Eigen::Vector2d& xy) {
   const double height = r.Uniform(1.55, 1.95);
@@ -29,21 +30,26 @@ void BuildPerson(SceneBuilder& b, RandomStream& r, const Eigen::Vector2d& xy) {
   const double leg = r.Uniform(0.06, 0.08), hip = 0.48;
   for (const double s : {-0.09, 0.09}) {
     const double f = (s > 0 ? 0.5 : -0.5) * stride;
-    b.AddShape(MakeCylinder(at(f, s, 0.0) + Eigen::Vector3d(0, 0, 0.04), at(0.0, 0.8 * s, hip), leg, trousers));
+    b.AddShape(MakeCylinder(at(f, s, 0.0) + Eigen::Vector3d(0, 0, 0.04), at(0.0, 0.8 * s, hip), leg,
+                            trousers));
   }
-  const Eigen::Matrix3d frame = Eigen::AngleAxisd(facing, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Matrix3d frame =
+      Eigen::AngleAxisd(facing, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   const double girth = r.Uniform(0.9, 1.2);
   b.AddShape(MakeEllipsoid(at(0.0, 0.0, 0.66), frame,
                            Eigen::Vector3d(0.12 * girth, 0.2 * girth, 0.19 * height), top));
   for (const double s : {-1.0, 1.0}) {
     const double swing = stride > 0.0 ? -s * r.Uniform(0.05, 0.15) : r.Uniform(-0.03, 0.03);
-    b.AddShape(MakeCylinder(at(0.0, s * 0.21 * girth, 0.8), at(swing, s * 0.25 * girth, 0.46), 0.04, top));
+    b.AddShape(
+        MakeCylinder(at(0.0, s * 0.21 * girth, 0.8), at(swing, s * 0.25 * girth, 0.46), 0.04, top));
   }
-  b.AddShape(MakeEllipsoid(at(0.01, 0.0, 0.935), frame, Eigen::Vector3d(0.1, 0.08, 0.065 * height), skin));
+  b.AddShape(
+      MakeEllipsoid(at(0.01, 0.0, 0.935), frame, Eigen::Vector3d(0.1, 0.08, 0.065 * height), skin));
   const double pick = r.Uniform();
   if (pick < 0.2) {  // backpack
     const int bag = b.NewSurface(kClothes[r.Int(0, 5)], 0.3f, semantic::kPerson);
-    b.AddShape(MakeBox(at(-0.12 * girth - 0.09, 0.0, 0.66), frame, Eigen::Vector3d(0.09, 0.15, 0.2), bag));
+    b.AddShape(
+        MakeBox(at(-0.12 * girth - 0.09, 0.0, 0.66), frame, Eigen::Vector3d(0.09, 0.15, 0.2), bag));
   } else if (pick < 0.35) {  // bag at the hip
     const int bag = b.NewSurface(kClothes[r.Int(0, 5)], 0.3f, semantic::kPerson);
     b.AddShape(MakeBox(at(0.0, 0.3 * girth, 0.45), frame, Eigen::Vector3d(0.12, 0.05, 0.12), bag));

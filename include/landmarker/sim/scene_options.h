@@ -92,7 +92,7 @@ struct ClutterOptions {
   double pole_clutter = 0.0;
   /// People standing or walking on the sidewalks (legs, torso, arms, head; some with a bag):
   /// real scans hold them, and a forest that never saw one calls a person a tree. 0 in both
-  /// shipped streets (the README's "Pedestrians").
+  /// shipped streets (the README's "Young trees and pedestrians").
   int pedestrians = 0;
 
   void Visit(FieldVisitor& v) {
