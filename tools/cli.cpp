@@ -1,6 +1,7 @@
 #include "cli.h"
 
 #include "landmarker/core/cancel.h"
+#include "landmarker/core/edit_distance.h"
 #include "landmarker/core/error.h"
 #include "landmarker/core/log.h"
 #include "landmarker/core/progress.h"
@@ -10,11 +11,11 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <cstring>
 #include <cstdio>
+#include <cstring>
 #include <iostream>
-#include <sstream>
 #include <new>
+#include <sstream>
 
 namespace landmarker::cli {
 namespace {
@@ -34,19 +35,6 @@ const std::vector<OptionSpec>& CommonOptions() {
       {"--help", "", "show this help"},
   };
   return common;
-}
-
-std::size_t Distance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    cur[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
-    }
-    std::swap(prev, cur);
-  }
-  return prev[b.size()];
 }
 
 std::string ToolHelp() {
@@ -91,7 +79,9 @@ bool Register(CommandSpec spec) {
   return true;
 }
 
-const std::map<std::string, CommandSpec>& Commands() { return Table(); }
+const std::map<std::string, CommandSpec>& Commands() {
+  return Table();
+}
 
 Invocation::Invocation(const CommandSpec& spec, std::vector<std::string> args) : spec_(spec) {
   bool only_positional = false;
@@ -116,7 +106,7 @@ Invocation::Invocation(const CommandSpec& spec, std::vector<std::string> args) :
       std::size_t best_d = 4;
       auto consider = [&](const std::vector<OptionSpec>& options) {
         for (const auto& o : options) {
-          const std::size_t d = Distance(arg, o.name);
+          const std::size_t d = EditDistance(arg, o.name);
           if (d < best_d) best_d = d, best = o.name;
         }
       };
@@ -131,7 +121,8 @@ Invocation::Invocation(const CommandSpec& spec, std::vector<std::string> args) :
     } else if (inline_value) {
       value = *inline_value;
     } else {
-      if (i + 1 >= args.size()) throw UsageError(fmt::format("option '{}' needs a value {}", arg, option->value_name));
+      if (i + 1 >= args.size())
+        throw UsageError(fmt::format("option '{}' needs a value {}", arg, option->value_name));
       value = args[++i];
     }
     if (!option->repeatable && values_.count(arg)) {
@@ -158,7 +149,9 @@ const OptionSpec* Invocation::Find(const std::string& name) const {
   return nullptr;
 }
 
-bool Invocation::Has(const std::string& name) const { return values_.count(name) > 0; }
+bool Invocation::Has(const std::string& name) const {
+  return values_.count(name) > 0;
+}
 
 std::optional<std::string> Invocation::Get(const std::string& name) const {
   const auto it = values_.find(name);
@@ -239,11 +232,12 @@ int Main(int argc, char** argv) {
     std::string best;
     std::size_t best_d = 4;
     for (const auto& [name, spec] : Table()) {
-      const std::size_t d = Distance(args[0], name);
+      const std::size_t d = EditDistance(args[0], name);
       if (d < best_d) best_d = d, best = name;
     }
-    std::fprintf(stderr, "landmarker: unknown command '%s'%s\nRun 'landmarker --help' for the list.\n",
-                 args[0].c_str(), best.empty() ? "" : fmt::format(" (did you mean '{}'?)", best).c_str());
+    std::fprintf(
+        stderr, "landmarker: unknown command '%s'%s\nRun 'landmarker --help' for the list.\n",
+        args[0].c_str(), best.empty() ? "" : fmt::format(" (did you mean '{}'?)", best).c_str());
     return 2;
   }
   const CommandSpec& spec = it->second;

@@ -1,5 +1,6 @@
 #include "yaml_apply.h"
 
+#include "landmarker/core/edit_distance.h"
 #include "landmarker/core/error.h"
 
 #include <fmt/format.h>
@@ -23,14 +24,17 @@ class PathCollector : public FieldVisitor {
   void Field(std::string_view k, int&, std::string_view, Bounds) override { Add(k); }
   void Field(std::string_view k, std::int64_t&, std::string_view, Bounds) override { Add(k); }
   void Field(std::string_view k, double&, std::string_view, Bounds) override { Add(k); }
-  void Field(std::string_view k, std::string&, std::string_view, const std::vector<std::string>&) override {
+  void Field(std::string_view k, std::string&, std::string_view,
+             const std::vector<std::string>&) override {
     Add(k);
   }
-  void Field(std::string_view k, std::vector<double>&, std::string_view, std::size_t, Bounds) override {
+  void Field(std::string_view k, std::vector<double>&, std::string_view, std::size_t,
+             Bounds) override {
     Add(k);
   }
   void Field(std::string_view k, std::vector<std::string>&, std::string_view) override { Add(k); }
-  void Section(std::string_view k, std::string_view, const std::function<void(FieldVisitor&)>& body) override {
+  void Section(std::string_view k, std::string_view,
+               const std::function<void(FieldVisitor&)>& body) override {
     Add(k);
     PathCollector child(paths_, fmt::format("{}{}.", prefix_, k));
     body(child);
@@ -51,12 +55,14 @@ std::string FormatBounds(Bounds b) {
 }
 
 std::string Suggest(const std::string& wrong, const std::vector<std::string>& all_paths) {
-  const std::string leaf = wrong.substr(wrong.rfind('.') == std::string::npos ? 0 : wrong.rfind('.') + 1);
+  const std::string leaf =
+      wrong.substr(wrong.rfind('.') == std::string::npos ? 0 : wrong.rfind('.') + 1);
   std::string best;
   std::size_t best_distance = std::numeric_limits<std::size_t>::max();
   for (const auto& path : all_paths) {
     std::size_t d = EditDistance(wrong, path);
-    const std::string path_leaf = path.substr(path.rfind('.') == std::string::npos ? 0 : path.rfind('.') + 1);
+    const std::string path_leaf =
+        path.substr(path.rfind('.') == std::string::npos ? 0 : path.rfind('.') + 1);
     if (path_leaf == leaf) d = std::min<std::size_t>(d, 1);  // same key in another section
     if (d < best_distance) {
       best_distance = d;
@@ -79,7 +85,8 @@ class YamlApplier : public FieldVisitor {
     if (!taken) return;
     const YAML::Node& n = *taken;
     bool parsed = false;
-    if (!n.IsScalar() || !YAML::convert<bool>::decode(n, parsed)) Fail(key, n, "must be true or false");
+    if (!n.IsScalar() || !YAML::convert<bool>::decode(n, parsed))
+      Fail(key, n, "must be true or false");
     value = parsed;
   }
   void Field(std::string_view key, int& value, std::string_view, Bounds b) override {
@@ -113,8 +120,11 @@ class YamlApplier : public FieldVisitor {
     const auto taken = Take(key);
     if (!taken) return;
     const YAML::Node& n = *taken;
-    if (!n.IsSequence()) Fail(key, n, size ? fmt::format("must be a list of {} numbers", size) : "must be a list of numbers");
-    if (size > 0 && n.size() != size) Fail(key, n, fmt::format("must have exactly {} values", size));
+    if (!n.IsSequence())
+      Fail(key, n,
+           size ? fmt::format("must be a list of {} numbers", size) : "must be a list of numbers");
+    if (size > 0 && n.size() != size)
+      Fail(key, n, fmt::format("must have exactly {} values", size));
     std::vector<double> parsed;
     for (const auto& item : n) parsed.push_back(ParseNumber(key, item, b));
     value = std::move(parsed);
@@ -136,7 +146,8 @@ class YamlApplier : public FieldVisitor {
     }
     value = std::move(parsed);
   }
-  void Section(std::string_view key, std::string_view, const std::function<void(FieldVisitor&)>& body) override {
+  void Section(std::string_view key, std::string_view,
+               const std::function<void(FieldVisitor&)>& body) override {
     const auto taken = Take(key);
     if (!taken || taken->IsNull()) return;
     const YAML::Node& n = *taken;
@@ -151,14 +162,18 @@ class YamlApplier : public FieldVisitor {
     for (const auto& item : node_) {
       // A YAML key may be a map or a list ("? {a: 1}: 2"); ours are plain names.
       if (!item.first.IsScalar()) {
-        throw ConfigError(fmt::format("{}: a key {}is not a plain name (got {})", source_,
-                                      prefix_.empty() ? "" : fmt::format("in '{}' ", prefix_.substr(0, prefix_.size() - 1)),
-                                      item.first.IsSequence() ? "a list" : item.first.IsMap() ? "a map" : "nothing"));
+        throw ConfigError(fmt::format(
+            "{}: a key {}is not a plain name (got {})", source_,
+            prefix_.empty() ? "" : fmt::format("in '{}' ", prefix_.substr(0, prefix_.size() - 1)),
+            item.first.IsSequence() ? "a list"
+            : item.first.IsMap()    ? "a map"
+                                    : "nothing"));
       }
       const std::string key = item.first.Scalar();
       if (known_.count(key)) continue;
       const std::string full = prefix_ + key;
-      throw ConfigError(fmt::format("{}: unknown key '{}'{}", source_, full, Suggest(full, all_paths_)));
+      throw ConfigError(
+          fmt::format("{}: unknown key '{}'{}", source_, full, Suggest(full, all_paths_)));
     }
   }
 
@@ -175,7 +190,10 @@ class YamlApplier : public FieldVisitor {
   }
 
   [[noreturn]] void Fail(std::string_view key, const YAML::Node& n, const std::string& what) const {
-    std::string got = n.IsScalar() ? n.Scalar() : (n.IsSequence() ? "a list" : n.IsMap() ? "a map" : "nothing");
+    std::string got = n.IsScalar() ? n.Scalar()
+                                   : (n.IsSequence() ? "a list"
+                                      : n.IsMap()    ? "a map"
+                                                     : "nothing");
     throw ConfigError(fmt::format("{}: '{}{}' {}, got '{}'", source_, prefix_, key, what, got));
   }
 
@@ -209,23 +227,11 @@ class YamlApplier : public FieldVisitor {
 
 }  // namespace
 
-std::size_t EditDistance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    cur[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
-    }
-    std::swap(prev, cur);
-  }
-  return prev[b.size()];
-}
-
 void ApplyYamlTree(const YAML::Node& root, const std::string& source,
                    const std::function<void(FieldVisitor&)>& visit) {
   if (!root.IsDefined() || root.IsNull()) return;  // an empty file changes nothing
-  if (!root.IsMap()) throw ConfigError(fmt::format("{}: the top level must be a map of sections", source));
+  if (!root.IsMap())
+    throw ConfigError(fmt::format("{}: the top level must be a map of sections", source));
   std::vector<std::string> all_paths;
   PathCollector collector(all_paths);
   visit(collector);

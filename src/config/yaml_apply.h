@@ -14,7 +14,4 @@ namespace landmarker {
 void ApplyYamlTree(const YAML::Node& root, const std::string& source,
                    const std::function<void(FieldVisitor&)>& visit);
 
-/// Levenshtein distance (for "did you mean").
-std::size_t EditDistance(const std::string& a, const std::string& b);
-
 }  // namespace landmarker
