@@ -8,14 +8,7 @@
 namespace landmarker {
 namespace {
 
-std::string ErrorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::ErrorOf;
 
 TEST(CalibFile, ParsesKeysAndSkipsText) {
   const auto file = CalibFile::Parse(

@@ -17,14 +17,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string ErrorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::ErrorOf;
 
 // cam0 of frame i relative to frame 0: 1.2 m forward (cam z) per frame, turning about cam y.
 Eigen::Isometry3d CamPose(int i) {

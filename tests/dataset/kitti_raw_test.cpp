@@ -40,14 +40,7 @@ std::vector<double> Oxts(const fs::path& file) {
   return v;
 }
 
-std::string ErrorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::ErrorOf;
 
 // A writable copy of the drive's date folder: calibration files copied (editable), streams linked.
 fs::path CopyDrive(const fs::path& real_drive) {

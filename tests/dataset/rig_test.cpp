@@ -19,14 +19,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string ErrorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::ErrorOf;
 
 Eigen::Matrix4d Matrix4(const nlohmann::json& j) {
   Eigen::Matrix4d M;

@@ -1,5 +1,7 @@
 #include "test_support.h"
 
+#include "landmarker/core/error.h"
+
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
@@ -89,6 +91,15 @@ CliResult RunCli(const std::vector<std::string>& args, double timeout_s) {
   if (WIFEXITED(status)) result.exit_code = WEXITSTATUS(status);
   if (WIFSIGNALED(status)) result.exit_code = 128 + WTERMSIG(status);
   return result;
+}
+
+std::string ErrorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
 }
 
 }  // namespace landmarker::test

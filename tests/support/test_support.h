@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,10 @@ struct CliResult {
 
 /// Runs the built `landmarker` with `args`, killing it after `timeout_s` seconds.
 CliResult RunCli(const std::vector<std::string>& args, double timeout_s = 300.0);
+
+/// The message of the landmarker::Error that `f` throws; "" when it throws none (so that a
+/// HasSubstr expectation on it fails).
+std::string ErrorOf(const std::function<void()>& f);
 
 }  // namespace landmarker::test
 
