@@ -321,13 +321,7 @@ int RunWithStdout(const std::vector<std::string>& args, const char* stdout_path)
     if (fd < 0 || null < 0) _exit(127);
     dup2(fd, STDOUT_FILENO);
     dup2(null, STDERR_FILENO);
-    std::vector<std::string> storage = {LANDMARKER_CLI};
-    storage.insert(storage.end(), args.begin(), args.end());
-    std::vector<char*> argv;
-    for (auto& s : storage) argv.push_back(s.data());
-    argv.push_back(nullptr);
-    execv(argv[0], argv.data());
-    _exit(127);
+    test::ExecCli(args);
   }
   int status = 0;
   waitpid(pid, &status, 0);
@@ -367,13 +361,7 @@ CliResult RunAndTerminate(const std::vector<std::string>& args, std::chrono::mil
     const int null = open("/dev/null", O_WRONLY);
     dup2(null, STDOUT_FILENO);
     dup2(err, STDERR_FILENO);
-    std::vector<std::string> storage = {LANDMARKER_CLI};
-    storage.insert(storage.end(), args.begin(), args.end());
-    std::vector<char*> argv;
-    for (auto& s : storage) argv.push_back(s.data());
-    argv.push_back(nullptr);
-    execv(argv[0], argv.data());
-    _exit(127);
+    test::ExecCli(args);
   }
   int status = 0;
   bool reaped = false;  // it ended before the signal: the asserts will say why

@@ -37,6 +37,16 @@ fs::path ScratchDir() {
   return dir;
 }
 
+void ExecCli(const std::vector<std::string>& args) {
+  std::vector<std::string> storage = {LANDMARKER_CLI};
+  storage.insert(storage.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& s : storage) argv.push_back(s.data());
+  argv.push_back(nullptr);
+  execv(argv[0], argv.data());
+  _exit(127);
+}
+
 CliResult RunCli(const std::vector<std::string>& args, double timeout_s) {
   CliResult result;
   int out_pipe[2], err_pipe[2];
@@ -49,13 +59,7 @@ CliResult RunCli(const std::vector<std::string>& args, double timeout_s) {
     close(err_pipe[0]);
     close(out_pipe[1]);
     close(err_pipe[1]);
-    std::vector<std::string> storage = {LANDMARKER_CLI};
-    storage.insert(storage.end(), args.begin(), args.end());
-    std::vector<char*> argv;
-    for (auto& s : storage) argv.push_back(s.data());
-    argv.push_back(nullptr);
-    execv(argv[0], argv.data());
-    _exit(127);
+    ExecCli(args);
   }
   close(out_pipe[1]);
   close(err_pipe[1]);

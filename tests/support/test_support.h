@@ -30,6 +30,10 @@ struct CliResult {
 /// Runs the built `landmarker` with `args`, killing it after `timeout_s` seconds.
 CliResult RunCli(const std::vector<std::string>& args, double timeout_s = 300.0);
 
+/// For a forked child: replaces the process with the built `landmarker` running `args` (exit
+/// code 127 when that fails). The caller has set up the child's file descriptors.
+[[noreturn]] void ExecCli(const std::vector<std::string>& args);
+
 /// The message of the landmarker::Error that `f` throws; "" when it throws none (so that a
 /// HasSubstr expectation on it fails).
 std::string ErrorOf(const std::function<void()>& f);
